@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+project(rbsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RBSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(RBSIM_BUILD_TESTS "Build the tests" ON)
+option(RBSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(RBSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH "Debian's python3 (with numpy/scipy) for reference scripts")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(rbsim_warnings INTERFACE)
+target_compile_options(rbsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                                $<$<BOOL:${RBSIM_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# Databases in data/ are compiled in.
+set(RBSIM_DATA_FILES ${CMAKE_SOURCE_DIR}/data/materials.toml ${CMAKE_SOURCE_DIR}/data/lubricants.toml)
+set(RBSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_data.cpp)
+add_custom_command(
+  OUTPUT ${RBSIM_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${RBSIM_DATA_FILES}" -DOUTPUT=${RBSIM_EMBEDDED} -P
+          ${CMAKE_SOURCE_DIR}/cmake/embed_data.cmake
+  DEPENDS ${RBSIM_DATA_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_data.cmake
+  COMMENT "Embedding data/*.toml" VERBATIM)
+file(GLOB RBSIM_EXAMPLE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.toml)
+set(RBSIM_EMBEDDED_EXAMPLES ${CMAKE_BINARY_DIR}/generated/embedded_examples.cpp)
+add_custom_command(
+  OUTPUT ${RBSIM_EMBEDDED_EXAMPLES}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${RBSIM_EXAMPLE_FILES}" -DOUTPUT=${RBSIM_EMBEDDED_EXAMPLES} -P
+          ${CMAKE_SOURCE_DIR}/cmake/embed_examples.cmake
+  DEPENDS ${RBSIM_EXAMPLE_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_examples.cmake
+  COMMENT "Embedding examples/*.toml" VERBATIM)
+
+add_library(rbsim
+  src/rbsim/core/units.cpp
+  src/rbsim/core/table_reader.cpp
+  src/rbsim/core/newton.cpp
+  src/rbsim/materials/material.cpp
+  src/rbsim/lubricant/lubricant.cpp
+  src/rbsim/geometry/bearing_geometry.cpp
+  src/rbsim/contact/hertz_point.cpp
+  src/rbsim/contact/hertz_line.cpp
+  src/rbsim/ehl/film.cpp
+  src/rbsim/mechanics/kinematics.cpp
+  src/rbsim/mechanics/contact_report.cpp
+  src/rbsim/mechanics/ball_bearing.cpp
+  src/rbsim/mechanics/roller_bearing.cpp
+  src/rbsim/mechanics/quasi_static.cpp
+  src/rbsim/io/case_loader.cpp
+  src/rbsim/io/result_writer.cpp
+  src/rbsim/app/pipeline.cpp
+  ${RBSIM_EMBEDDED}
+  ${RBSIM_EMBEDDED_EXAMPLES})
+add_library(rbsim::rbsim ALIAS rbsim)
+target_include_directories(rbsim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+target_compile_features(rbsim PUBLIC cxx_std_20)
+target_link_libraries(rbsim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PRIVATE fmt::fmt
+                                   rbsim_warnings)
+
+add_executable(rbsim_cli apps/rbsim/main.cpp)
+set_target_properties(rbsim_cli PROPERTIES OUTPUT_NAME rbsim)
+target_link_libraries(rbsim_cli PRIVATE rbsim CLI11::CLI11 fmt::fmt rbsim_warnings)
+
+install(TARGETS rbsim rbsim_cli rbsim_warnings EXPORT rbsimTargets RUNTIME DESTINATION bin ARCHIVE DESTINATION lib)
+install(DIRECTORY src/rbsim DESTINATION include FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT rbsimTargets NAMESPACE rbsim:: DESTINATION lib/cmake/rbsim)
+
+if(RBSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RBSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

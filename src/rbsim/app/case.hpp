@@ -1,0 +1,25 @@
+#pragma once
+// A loaded, validated case: everything a run needs, in SI units.
+#include <string>
+#include <vector>
+
+#include "rbsim/geometry/bearing_geometry.hpp"
+#include "rbsim/lubricant/lubricant.hpp"
+#include "rbsim/mechanics/quasi_static.hpp"
+
+namespace rbsim {
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::vector<std::string> analyses;
+  BearingGeometry bearing;
+  Lubricant lubricant;
+  OperatingPoint operating;
+  QuasiStaticOptions options;
+};
+
+/// Analyses this version can run.
+const std::vector<std::string>& known_analyses();
+
+} // namespace rbsim

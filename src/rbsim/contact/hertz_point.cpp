@@ -1,0 +1,79 @@
+#include "rbsim/contact/hertz_point.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+
+namespace rbsim {
+
+namespace {
+// Curvature ratio Ry/Rx produced by the ellipticity k (Johnson, Contact Mechanics, eq. 4.39, with a/b = k):
+//   Ry/Rx = (k^2 E(e) - K(e)) / (K(e) - E(e)),  e^2 = 1 - 1/k^2.
+double curvature_ratio_of(double k) {
+  const double e = std::sqrt(1.0 - 1.0 / (k * k));
+  const double K = std::comp_ellint_1(e);
+  const double E = std::comp_ellint_2(e);
+  return (k * k * E - K) / (K - E);
+}
+} // namespace
+
+HertzPointConstants hertz_point_constants(double Rx, double Ry, HertzMethod method) {
+  if (!(Rx > 0.0 && Ry > 0.0)) throw ModelError("Hertz point contact needs positive curvature radii");
+  if (Rx > Ry) std::swap(Rx, Ry);
+  HertzPointConstants c;
+  c.effective_radius_m = Rx * Ry / (Rx + Ry);
+  const double ratio = Ry / Rx;
+  if (method == HertzMethod::hamrock_brewe) {
+    // Hamrock & Brewe (1983): k = 1.0339 (Ry/Rx)^0.636, E = 1.0003 + 0.5968 Rx/Ry, F = 1.5277 + 0.6023 ln(Ry/Rx)
+    c.ellipticity = 1.0339 * std::pow(ratio, 0.6360);
+    c.elliptic_second = 1.0003 + 0.5968 / ratio;
+    c.elliptic_first = 1.5277 + 0.6023 * std::log(ratio);
+    return c;
+  }
+  if (ratio < 1.0 + 1e-12) {
+    c.ellipticity = 1.0;
+    c.elliptic_first = c.elliptic_second = constants::pi / 2.0;
+    return c;
+  }
+  // Solve curvature_ratio_of(k) = ratio for k; the map is monotonic. Bisection on ln k, then Newton polish.
+  double lo = 0.0;
+  double hi = std::log(std::max(2.0, 2.0 * std::pow(ratio, 0.7)));
+  while (curvature_ratio_of(std::exp(hi)) < ratio) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double k = std::exp(mid);
+    if (k <= 1.0 + 1e-14 || curvature_ratio_of(k) < ratio) lo = mid;
+    else hi = mid;
+  }
+  c.ellipticity = std::exp(0.5 * (lo + hi));
+  const double e = std::sqrt(1.0 - 1.0 / (c.ellipticity * c.ellipticity));
+  c.elliptic_first = std::comp_ellint_1(e);
+  c.elliptic_second = std::comp_ellint_2(e);
+  return c;
+}
+
+HertzPointResult hertz_point(double Q, const HertzPointConstants& c, double Ep) {
+  HertzPointResult r;
+  if (Q <= 0.0) return r;
+  const double k = c.ellipticity, E = c.elliptic_second, F = c.elliptic_first, R = c.effective_radius_m;
+  // Hamrock, Fundamentals of Fluid Film Lubrication (1994), eqs. 3.25-3.27 (a, b, delta).
+  r.semi_major_m = std::cbrt(6.0 * k * k * E * Q * R / (constants::pi * Ep));
+  r.semi_minor_m = std::cbrt(6.0 * E * Q * R / (constants::pi * k * Ep));
+  const double w = Q / (constants::pi * k * Ep);
+  r.approach_m = F * std::cbrt(9.0 / (2.0 * E * R) * w * w);
+  r.max_pressure_Pa = 3.0 * Q / (2.0 * constants::pi * r.semi_major_m * r.semi_minor_m);
+  r.stiffness_N_per_m15 = Q / std::pow(r.approach_m, 1.5);
+  return r;
+}
+
+HertzPointResult hertz_point(double Q, double Rx, double Ry, double Ep, HertzMethod method) {
+  return hertz_point(Q, hertz_point_constants(Rx, Ry, method), Ep);
+}
+
+double hertz_point_stiffness(double Rx, double Ry, double Ep, HertzMethod method) {
+  return hertz_point(1.0, hertz_point_constants(Rx, Ry, method), Ep).stiffness_N_per_m15;
+}
+
+} // namespace rbsim

@@ -1,0 +1,263 @@
+#include "rbsim/io/case_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/core/table_reader.hpp"
+
+namespace rbsim {
+
+namespace {
+namespace d = units::dim;
+
+Material read_material_entry(TableReader& parent, const char* key, const Material* fallback) {
+  if (!parent.has(key)) {
+    if (fallback != nullptr) return *fallback;
+    throw InputError(parent.key_path(key), "required key is missing");
+  }
+  if (parent.is_table(key)) {
+    TableReader t = parent.table(key);
+    const std::string name = t.string_or("name", "inline");
+    const std::string base_name = t.string_or("base", "GCr15");
+    const Material base = material_from_database(base_name, t.key_path("base"));
+    return read_material(t, name, &base);
+  }
+  return material_from_database(parent.string(key), parent.key_path(key));
+}
+
+BearingType read_type(TableReader& b) {
+  const std::string t = b.required_choice("type", {"deep_groove_ball", "angular_contact_ball", "split_inner_ring_ball",
+                                                   "cylindrical_roller", "needle_full_complement"});
+  if (t == "deep_groove_ball") return BearingType::deep_groove_ball;
+  if (t == "angular_contact_ball") return BearingType::angular_contact_ball;
+  if (t == "split_inner_ring_ball") return BearingType::split_inner_ring_ball;
+  if (t == "cylindrical_roller") return BearingType::cylindrical_roller;
+  return BearingType::needle_full_complement;
+}
+
+BearingGeometry read_bearing(TableReader& b) {
+  BearingGeometry g;
+  g.type = read_type(b);
+  const bool ball = is_ball(g.type);
+  const long long z = b.integer("element_count");
+  if (z < 3 || z > 1000) throw InputError(b.key_path("element_count"), std::to_string(z) + " must lie in [3, 1000]");
+  g.element_count = static_cast<int>(z);
+  const auto positive_length = [&](const char* key) {
+    const double v = b.quantity(key, d::length);
+    TableReader::require_positive(b.key_path(key), v, b.shown(key));
+    return v;
+  };
+  g.element_diameter_m = positive_length("element_diameter");
+  g.pitch_diameter_m = positive_length("pitch_diameter");
+  if (ball) {
+    g.inner_groove_radius_m = positive_length("inner_groove_radius");
+    g.outer_groove_radius_m = positive_length("outer_groove_radius");
+  } else {
+    g.element_length_m = positive_length("element_length");
+    g.slices = static_cast<int>(b.integer_or("slices", 20));
+    if (b.has("crowning")) {
+      TableReader c = b.table("crowning");
+      const std::string kind = c.required_choice("type", {"none", "circular", "logarithmic"});
+      if (kind == "circular") {
+        g.crowning.kind = CrowningKind::circular;
+        g.crowning.drop_m = c.quantity("drop", d::length);
+        TableReader::require_non_negative(c.key_path("drop"), g.crowning.drop_m, c.shown("drop"));
+        g.crowning.flat_length_m = c.quantity_or("flat_length", d::length, 0.0);
+        if (!(g.crowning.flat_length_m >= 0.0 && g.crowning.flat_length_m < g.element_length_m))
+          throw InputError(c.key_path("flat_length"), c.shown("flat_length") + " must lie in [0, element_length)");
+      } else if (kind == "logarithmic") {
+        g.crowning.kind = CrowningKind::logarithmic;
+        g.crowning.design_load_N = c.quantity("design_load", d::force);
+        TableReader::require_positive(c.key_path("design_load"), g.crowning.design_load_N, c.shown("design_load"));
+      }
+      c.finish();
+    }
+  }
+  if (g.type == BearingType::angular_contact_ball || g.type == BearingType::split_inner_ring_ball) {
+    g.contact_angle_rad = b.quantity("contact_angle", d::angle);
+    if (g.type == BearingType::angular_contact_ball && b.has("radial_clearance"))
+      throw InputError(b.key_path("radial_clearance"),
+                       "is not used for angular_contact_ball bearings: their free geometry is set by contact_angle");
+  }
+  if (g.type != BearingType::angular_contact_ball) {
+    g.radial_clearance_m = b.quantity_or("radial_clearance", d::length, 0.0);
+  }
+  g.inner_ring_bore_m = b.quantity_or("bore_diameter", d::length, 0.0);
+  g.outer_ring_diameter_m = b.quantity_or("outer_diameter", d::length, 0.0);
+  g.ring_material = read_material_entry(b, "material", nullptr);
+  g.element_material = read_material_entry(b, "element_material", &g.ring_material);
+  if (b.has("roughness")) {
+    TableReader r = b.table("roughness");
+    g.element_roughness_m = r.quantity_or("element", d::length, g.element_roughness_m);
+    g.inner_raceway_roughness_m = r.quantity_or("inner_raceway", d::length, g.inner_raceway_roughness_m);
+    g.outer_raceway_roughness_m = r.quantity_or("outer_raceway", d::length, g.outer_raceway_roughness_m);
+    for (const char* k : {"element", "inner_raceway", "outer_raceway"})
+      if (r.has(k)) TableReader::require_non_negative(r.key_path(k), r.quantity(k, d::length), r.shown(k));
+    r.finish();
+  }
+  const std::string arrangement = b.choice("arrangement", {"single", "back_to_back", "face_to_face", "tandem"}, "single");
+  if (arrangement == "back_to_back") g.arrangement = Arrangement::back_to_back;
+  if (arrangement == "face_to_face") g.arrangement = Arrangement::face_to_face;
+  if (arrangement == "tandem") g.arrangement = Arrangement::tandem;
+  if (g.arrangement != Arrangement::single) {
+    g.row_spacing_m = b.quantity("row_spacing", d::length);
+    TableReader::require_positive(b.key_path("row_spacing"), g.row_spacing_m, b.shown("row_spacing"));
+  }
+  if (b.has("preload")) {
+    TableReader p = b.table("preload");
+    const std::string kind = p.required_choice("type", {"none", "rigid", "spring"});
+    if (kind == "rigid") {
+      if (p.has("displacement") == p.has("force"))
+        throw InputError(p.key_path("displacement"), "a rigid preload needs exactly one of displacement or force");
+      if (p.has("displacement")) {
+        g.preload.kind = PreloadKind::rigid_displacement;
+        g.preload.displacement_m = p.quantity("displacement", d::length);
+        TableReader::require_positive(p.key_path("displacement"), g.preload.displacement_m, p.shown("displacement"));
+      } else {
+        g.preload.kind = PreloadKind::rigid_force;
+        g.preload.force_N = p.quantity("force", d::force);
+        TableReader::require_positive(p.key_path("force"), g.preload.force_N, p.shown("force"));
+      }
+    } else if (kind == "spring") {
+      g.preload.kind = PreloadKind::spring_force;
+      g.preload.force_N = p.quantity("force", d::force);
+      TableReader::require_positive(p.key_path("force"), g.preload.force_N, p.shown("force"));
+    }
+    p.finish();
+  }
+  b.accept("designation");
+  b.accept("description");
+  b.finish();
+  validate(g);
+  return g;
+}
+
+Lubricant read_lubricant_section(TableReader& l, double* temperature_K) {
+  *temperature_K = l.quantity("temperature", d::temperature);
+  if (!(*temperature_K > 200.0 && *temperature_K < 573.15))
+    throw InputError(l.key_path("temperature"), l.shown("temperature") + " is outside -73..300 degC");
+  Lubricant lub;
+  const bool inline_properties = l.has("kinematic_viscosity_40") || l.has("dynamic_viscosity_40");
+  if (inline_properties) {
+    lub = read_lubricant(l, l.string_or("name", "inline"));
+  } else {
+    if (!l.has("name"))
+      throw InputError(l.key_path("name"), "required key is missing (name a database lubricant or give its properties)");
+    lub = lubricant_from_database(l.string("name"), l.key_path("name"));
+  }
+  l.finish();
+  const double nu = lub.kinematic_viscosity_m2_per_s(*temperature_K);
+  if (!(nu > 0.0) || !std::isfinite(nu))
+    throw InputError(l.key_path("temperature"), l.shown("temperature") + " is outside the viscosity model's range");
+  return lub;
+}
+
+OperatingPoint read_operating(TableReader& o) {
+  OperatingPoint op;
+  op.inner_speed_rad_s = o.quantity("inner_ring_speed", d::angular_speed);
+  op.outer_speed_rad_s = o.quantity("outer_ring_speed", d::angular_speed);
+  op.radial_load_N = o.quantity("radial_load", d::force);
+  TableReader::require_non_negative(o.key_path("radial_load"), op.radial_load_N, o.shown("radial_load"));
+  op.axial_load_N = o.quantity("axial_load", d::force);
+  op.tilt_moment_Nm = o.quantity_or("tilt_moment", d::moment, 0.0);
+  op.radial_load_angle_rad = o.quantity_or("radial_load_angle", d::angle, 0.0);
+  o.finish();
+  return op;
+}
+
+QuasiStaticOptions read_options(TableReader& o) {
+  QuasiStaticOptions q;
+  q.hertz = o.choice("hertz", {"exact", "hamrock_brewe"}, "exact") == "exact" ? HertzMethod::exact
+                                                                              : HertzMethod::hamrock_brewe;
+  const std::string rc = o.choice("race_control", {"outer", "inner", "none"}, "outer");
+  q.race_control = rc == "outer" ? RaceControl::outer : (rc == "inner" ? RaceControl::inner : RaceControl::none);
+  q.centrifugal = o.boolean_or("centrifugal", true);
+  q.gyroscopic = o.boolean_or("gyroscopic", true);
+  q.ring_expansion = o.boolean_or("ring_expansion", true);
+  const std::string lf = o.choice("line_film", {"dowson_higginson", "dowson_toyoda", "dowson_higginson_1961"},
+                                  "dowson_higginson");
+  q.film.line_formula = lf == "dowson_higginson" ? LineFilmFormula::dowson_higginson
+                                                 : (lf == "dowson_toyoda" ? LineFilmFormula::dowson_toyoda
+                                                                          : LineFilmFormula::dowson_higginson_1961);
+  q.film.thermal = o.choice("film_thermal_correction", {"none", "wilson_sheu"}, "none") == "none"
+                       ? ThermalFilmCorrection::none
+                       : ThermalFilmCorrection::wilson_sheu;
+  q.film.inlet_meniscus_ratio = o.number_or("film_inlet_meniscus_ratio", 0.0);
+  if (q.film.inlet_meniscus_ratio < 0.0)
+    throw InputError(o.key_path("film_inlet_meniscus_ratio"), o.shown("film_inlet_meniscus_ratio") + " must not be negative");
+  o.finish();
+  return q;
+}
+
+Case build_case(const toml::table& root) {
+  TableReader top(root, "");
+  Case c;
+  {
+    TableReader cs = top.table("case");
+    c.name = cs.string("name");
+    if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name == "." || c.name == "..")
+      throw InputError(cs.key_path("name"), "\"" + c.name + "\" must be a non-empty name without path separators");
+    c.description = cs.string_or("description", "");
+    c.analyses = cs.string_list("analyses");
+    if (c.analyses.empty()) throw InputError(cs.key_path("analyses"), "names no analysis");
+    for (const auto& a : c.analyses) {
+      const auto& known = known_analyses();
+      if (std::find(known.begin(), known.end(), a) == known.end()) {
+        const std::string guess = closest_match(a, known);
+        throw InputError(cs.key_path("analyses"), "\"" + a + "\" is not an analysis this version runs" +
+                                                      (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+      }
+    }
+    cs.finish();
+  }
+  {
+    TableReader b = top.table("bearing");
+    c.bearing = read_bearing(b);
+  }
+  {
+    TableReader l = top.table("lubricant");
+    c.lubricant = read_lubricant_section(l, &c.operating.lubricant_temperature_K);
+  }
+  {
+    TableReader o = top.table("operating");
+    const double T = c.operating.lubricant_temperature_K;
+    c.operating = read_operating(o);
+    c.operating.lubricant_temperature_K = T;
+  }
+  if (top.has("options")) {
+    TableReader o = top.table("options");
+    c.options = read_options(o);
+  }
+  top.finish();
+  check_assembly(c.bearing, c.options);
+  return c;
+}
+
+} // namespace
+
+Case load_case_string(const std::string& text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
+       << e.description();
+    throw InputError("", source_name + ": " + os.str());
+  }
+  return build_case(root);
+}
+
+Case load_case_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("", "cannot read case file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_case_string(ss.str(), path);
+}
+
+} // namespace rbsim

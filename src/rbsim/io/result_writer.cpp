@@ -1,0 +1,174 @@
+#include "rbsim/io/result_writer.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+
+namespace rbsim {
+
+namespace {
+constexpr double rad_to_deg = 180.0 / constants::pi;
+
+nlohmann::json contact_json(const ContactReport& c) {
+  return {{"load_N", c.load_N},
+          {"contact_angle_deg", c.contact_angle_rad * rad_to_deg},
+          {"max_pressure_Pa", c.max_pressure_Pa},
+          {"half_width_m", c.half_width_m},
+          {"half_length_m", c.half_length_m},
+          {"approach_m", c.approach_m},
+          {"film_central_m", c.film_central_m},
+          {"film_min_m", c.film_min_m},
+          {"lambda", c.lambda},
+          {"entrainment_speed_m_per_s", c.entrainment_speed_m_s},
+          {"spin_to_roll", c.spin_to_roll},
+          {"film_stiffness_N_per_m", c.film_stiffness_N_per_m},
+          {"film_conductance_W_per_m2K", c.film_conductance_W_per_m2K}};
+}
+
+void check_finite(const nlohmann::json& j, const std::string& path) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) check_finite(v, path.empty() ? k : path + "." + k);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], path + "[" + std::to_string(i) + "]");
+  } else if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    throw ModelError("result " + path + " is not finite; no output was written");
+  }
+}
+} // namespace
+
+nlohmann::json summary_json(const Case& c, const Results& r) {
+  nlohmann::json j;
+  j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
+  j["rbsim_version"] = "0.1.0";
+  if (r.quasi_static) {
+    const QuasiStaticResult& q = *r.quasi_static;
+    nlohmann::json qs;
+    qs["converged"] = q.converged;
+    qs["iterations"] = q.iterations;
+    qs["equilibrium_residual_relative"] = q.residual_relative;
+    qs["ring_displacement"] = {{"radial_m", q.radial_displacement_m},
+                               {"radial_y_m", q.radial_displacement_y_m},
+                               {"radial_z_m", q.radial_displacement_z_m},
+                               {"axial_m", q.axial_displacement_m},
+                               {"tilt_rad", q.tilt_rad},
+                               {"tilt_y_rad", q.tilt_y_rad},
+                               {"tilt_z_rad", q.tilt_z_rad}};
+    if (c.bearing.rows() == 2) qs["preload_displacement_m"] = q.preload_displacement_m;
+    qs["load_zone_half_angle_deg"] = q.load_zone_half_angle_rad * rad_to_deg;
+    qs["cage_speed_rpm"] = q.cage_speed_rad_s / constants::rpm_to_rad_per_s;
+    qs["inner_ring_expansion_m"] = q.inner_ring_expansion_m;
+    qs["outer_ring_expansion_m"] = q.outer_ring_expansion_m;
+    qs["max_inner_load_N"] = q.max_inner_load_N;
+    qs["max_outer_load_N"] = q.max_outer_load_N;
+    qs["max_inner_pressure_Pa"] = q.max_inner_pressure_Pa;
+    qs["max_outer_pressure_Pa"] = q.max_outer_pressure_Pa;
+    if (c.bearing.type == BearingType::needle_full_complement)
+      qs["circumferential_play_m"] = c.bearing.circumferential_play_m;
+    nlohmann::json elements = nlohmann::json::array();
+    for (const ElementReport& e : q.elements) {
+      nlohmann::json ej = {{"row", e.row},
+                           {"azimuth_deg", e.azimuth_rad * rad_to_deg},
+                           {"inner", contact_json(e.inner)},
+                           {"outer", contact_json(e.outer)},
+                           {"centrifugal_force_N", e.centrifugal_force_N},
+                           {"gyroscopic_moment_Nm", e.gyroscopic_moment_Nm},
+                           {"orbital_speed_rpm", e.orbital_speed_rad_s / constants::rpm_to_rad_per_s},
+                           {"spin_speed_rpm", e.spin_speed_rad_s / constants::rpm_to_rad_per_s}};
+      if (c.bearing.type == BearingType::split_inner_ring_ball) ej["inner_second_half"] = contact_json(e.inner_second);
+      elements.push_back(std::move(ej));
+    }
+    qs["elements"] = std::move(elements);
+    if (!q.warnings.empty()) qs["warnings"] = q.warnings;
+    j["quasi_static"] = std::move(qs);
+  }
+  return j;
+}
+
+std::string elements_csv(const Case& c, const QuasiStaticResult& q) {
+  std::ostringstream os;
+  os << std::setprecision(10);
+  os << "element,row,azimuth_deg";
+  const char* contacts[] = {"inner", "outer"};
+  for (const char* side : contacts)
+    os << "," << side << "_load_N," << side << "_contact_angle_deg," << side << "_max_pressure_Pa," << side
+       << "_half_width_m," << side << "_half_length_m," << side << "_approach_m," << side << "_film_central_m," << side
+       << "_film_min_m," << side << "_lambda," << side << "_spin_to_roll";
+  if (c.bearing.type == BearingType::split_inner_ring_ball) os << ",inner_second_load_N,inner_second_contact_angle_deg";
+  os << ",centrifugal_force_N,gyroscopic_moment_Nm\n";
+  for (std::size_t i = 0; i < q.elements.size(); ++i) {
+    const ElementReport& e = q.elements[i];
+    os << i << "," << e.row << "," << e.azimuth_rad * rad_to_deg;
+    for (const ContactReport* k : {&e.inner, &e.outer})
+      os << "," << k->load_N << "," << k->contact_angle_rad * rad_to_deg << "," << k->max_pressure_Pa << ","
+         << k->half_width_m << "," << k->half_length_m << "," << k->approach_m << "," << k->film_central_m << ","
+         << k->film_min_m << "," << k->lambda << "," << k->spin_to_roll;
+    if (c.bearing.type == BearingType::split_inner_ring_ball)
+      os << "," << e.inner_second.load_N << "," << e.inner_second.contact_angle_rad * rad_to_deg;
+    os << "," << e.centrifugal_force_N << "," << e.gyroscopic_moment_Nm << "\n";
+  }
+  return os.str();
+}
+
+std::string console_table(const Case& c, const Results& r) {
+  std::string out = fmt::format("rbsim: case '{}' ({})\n", c.name, to_string(c.bearing.type));
+  if (!r.quasi_static) return out;
+  const QuasiStaticResult& q = *r.quasi_static;
+  out += fmt::format("quasi-static: converged in {} iterations, residual {:.1e} of the load\n", q.iterations,
+                     q.residual_relative);
+  out += fmt::format("  displacement: radial {:.3f} um, axial {:.3f} um, tilt {:.4f} mrad\n",
+                     q.radial_displacement_m * 1e6, q.axial_displacement_m * 1e6, q.tilt_rad * 1e3);
+  if (c.bearing.rows() == 2) out += fmt::format("  preload displacement: {:.3f} um\n", q.preload_displacement_m * 1e6);
+  out += fmt::format("  max load inner/outer: {:.1f} / {:.1f} N, max pressure inner/outer: {:.3f} / {:.3f} GPa\n",
+                     q.max_inner_load_N, q.max_outer_load_N, q.max_inner_pressure_Pa * 1e-9,
+                     q.max_outer_pressure_Pa * 1e-9);
+  out += fmt::format("  load zone half angle {:.1f} deg, cage speed {:.1f} rpm\n",
+                     q.load_zone_half_angle_rad * rad_to_deg, q.cage_speed_rad_s / constants::rpm_to_rad_per_s);
+  out += fmt::format("  {:>4} {:>8} {:>10} {:>8} {:>10} {:>8} {:>9} {:>7} {:>9}\n", "el", "psi/deg", "Q_in/N",
+                     "a_in/deg", "Q_out/N", "a_out/deg", "p_out/GPa", "h_min/um", "lambda_o");
+  for (std::size_t i = 0; i < q.elements.size(); ++i) {
+    const ElementReport& e = q.elements[i];
+    if (!e.inner.loaded && !e.outer.loaded && q.elements.size() > 12) continue;
+    out += fmt::format("  {:>4} {:>8.1f} {:>10.2f} {:>8.2f} {:>10.2f} {:>8.2f} {:>9.3f} {:>7.3f} {:>9.2f}\n", i,
+                       e.azimuth_rad * rad_to_deg, e.inner.load_N, e.inner.contact_angle_rad * rad_to_deg,
+                       e.outer.load_N, e.outer.contact_angle_rad * rad_to_deg, e.outer.max_pressure_Pa * 1e-9,
+                       e.outer.film_min_m * 1e6, e.outer.lambda);
+  }
+  return out;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("--out", "cannot write '" + tmp.string() + "'");
+    out << content;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw InputError("--out", "failed writing '" + tmp.string() + "'");
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+void write_results(const std::filesystem::path& dir, const Case& c, const Results& r) {
+  const nlohmann::json summary = summary_json(c, r);
+  check_finite(summary, "");
+  const std::string json_text = summary.dump(2) + "\n";
+  std::string csv;
+  if (r.quasi_static) csv = elements_csv(c, *r.quasi_static);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
+  if (r.quasi_static) write_file_atomically(dir / "elements.csv", csv);
+  write_file_atomically(dir / "summary.json", json_text);
+}
+
+} // namespace rbsim

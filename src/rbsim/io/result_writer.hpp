@@ -1,0 +1,24 @@
+#pragma once
+// Results -> summary.json, elements.csv and a console table. Every file is written whole or not at all.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rbsim/app/case.hpp"
+#include "rbsim/app/pipeline.hpp"
+
+namespace rbsim {
+
+nlohmann::json summary_json(const Case& c, const Results& r);
+std::string elements_csv(const Case& c, const QuasiStaticResult& q);
+std::string console_table(const Case& c, const Results& r);
+
+/// Writes summary.json (+ elements.csv) into dir atomically (temporary files renamed into place).
+/// Throws ModelError if any value is not finite: nothing is written then.
+void write_results(const std::filesystem::path& dir, const Case& c, const Results& r);
+
+/// Writes `content` to `path` through a temporary file in the same directory and a rename.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+} // namespace rbsim

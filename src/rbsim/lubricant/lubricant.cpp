@@ -1,0 +1,152 @@
+#include "rbsim/lubricant/lubricant.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/embedded_data.hpp"
+#include "rbsim/core/errors.hpp"
+
+namespace rbsim {
+
+namespace {
+constexpr double walther_shift_cSt = 0.7; // ASTM D341
+constexpr double density_ref_T_K = 15.0 + constants::zero_celsius_K;
+} // namespace
+
+double Lubricant::kinematic_viscosity_m2_per_s(double T_K) const {
+  const double loglog = walther_a - walther_b * std::log10(T_K);
+  const double nu_cSt = std::pow(10.0, std::pow(10.0, loglog)) - walther_shift_cSt;
+  return nu_cSt * 1e-6;
+}
+
+double Lubricant::density_kg_per_m3(double T_K) const {
+  return density_ref_kg_per_m3 - density_slope_kg_per_m3K * (T_K - density_ref_T_K);
+}
+
+double Lubricant::dynamic_viscosity_Pa_s(double T_K) const {
+  return kinematic_viscosity_m2_per_s(T_K) * density_kg_per_m3(T_K);
+}
+
+double Lubricant::pressure_viscosity_per_Pa(double T_K) const {
+  if (alpha_T2_K == alpha_T1_K || alpha1_per_Pa == alpha2_per_Pa) return alpha1_per_Pa;
+  const double slope = std::log(alpha2_per_Pa / alpha1_per_Pa) / (alpha_T2_K - alpha_T1_K);
+  return alpha1_per_Pa * std::exp(slope * (T_K - alpha_T1_K));
+}
+
+double Lubricant::prandtl_number(double T_K) const {
+  return specific_heat_J_per_kgK * dynamic_viscosity_Pa_s(T_K) / thermal_conductivity_W_per_mK;
+}
+
+double Lubricant::temperature_viscosity_coefficient_per_K(double T_K) const {
+  const double h = 0.5;
+  return -(std::log(dynamic_viscosity_Pa_s(T_K + h)) - std::log(dynamic_viscosity_Pa_s(T_K - h))) / (2.0 * h);
+}
+
+double barus_viscosity(double eta0, double alpha, double p) { return eta0 * std::exp(alpha * p); }
+
+double roelands_viscosity(double eta0, double alpha, double p) {
+  const double c = std::log(eta0) + 9.67;
+  const double z = alpha / (5.1e-9 * c);
+  return eta0 * std::exp(c * (std::pow(1.0 + p / 1.96e8, z) - 1.0));
+}
+
+Lubricant read_lubricant(TableReader& r, const std::string& name) {
+  namespace d = units::dim;
+  Lubricant lub;
+  lub.name = name;
+  lub.density_ref_kg_per_m3 = r.quantity("density_15", d::density);
+  TableReader::require_positive(r.key_path("density_15"), lub.density_ref_kg_per_m3, r.shown("density_15"));
+  lub.density_slope_kg_per_m3K = r.quantity_or("density_temperature_coefficient", d::density_per_temperature, 0.6);
+  TableReader::require_non_negative(r.key_path("density_temperature_coefficient"), lub.density_slope_kg_per_m3K,
+                                    r.shown("density_temperature_coefficient"));
+
+  // Viscosity at 40 and 100 degC, kinematic or dynamic.
+  const auto read_nu = [&](const char* kin_key, const char* dyn_key, double T_K) {
+    if (r.has(kin_key)) {
+      const double nu = r.quantity(kin_key, d::kinematic_viscosity);
+      TableReader::require_positive(r.key_path(kin_key), nu, r.shown(kin_key));
+      return nu;
+    }
+    if (r.has(dyn_key)) {
+      const double eta = r.quantity(dyn_key, d::dynamic_viscosity);
+      TableReader::require_positive(r.key_path(dyn_key), eta, r.shown(dyn_key));
+      return eta / lub.density_kg_per_m3(T_K);
+    }
+    throw InputError(r.key_path(kin_key), "required key is missing (or give " + r.key_path(dyn_key) + ")");
+  };
+  const double T40 = 40.0 + constants::zero_celsius_K;
+  const double T100 = 100.0 + constants::zero_celsius_K;
+  const double nu40 = read_nu("kinematic_viscosity_40", "dynamic_viscosity_40", T40);
+  const double nu100 = read_nu("kinematic_viscosity_100", "dynamic_viscosity_100", T100);
+  if (!(nu100 < nu40))
+    throw InputError(r.key_path("kinematic_viscosity_100"), "viscosity at 100 degC must be below that at 40 degC");
+  const double y40 = std::log10(std::log10(nu40 * 1e6 + walther_shift_cSt));
+  const double y100 = std::log10(std::log10(nu100 * 1e6 + walther_shift_cSt));
+  lub.walther_b = (y40 - y100) / (std::log10(T100) - std::log10(T40));
+  lub.walther_a = y40 + lub.walther_b * std::log10(T40);
+
+  // Pressure-viscosity coefficient at one or two temperatures: keys pressure_viscosity_<T in degC>.
+  std::map<double, std::pair<std::string, double>> alphas;
+  for (int T_degC = -40; T_degC <= 200; ++T_degC) {
+    const std::string key = "pressure_viscosity_" + std::to_string(T_degC);
+    if (!r.has(key)) continue;
+    const double a = r.quantity(key, d::inverse_pressure);
+    TableReader::require_positive(r.key_path(key), a, r.shown(key));
+    alphas[T_degC + constants::zero_celsius_K] = {key, a};
+  }
+  if (r.has("pressure_viscosity")) {
+    const double a = r.quantity("pressure_viscosity", d::inverse_pressure);
+    TableReader::require_positive(r.key_path("pressure_viscosity"), a, r.shown("pressure_viscosity"));
+    alphas[T40] = {"pressure_viscosity", a};
+    alphas.erase(std::next(alphas.find(T40)), alphas.end());
+  }
+  if (alphas.empty())
+    throw InputError(r.key_path("pressure_viscosity"),
+                     "required key is missing (give pressure_viscosity, or pressure_viscosity_<T degC> at one or two "
+                     "temperatures)");
+  if (alphas.size() > 2)
+    throw InputError(r.key_path(alphas.rbegin()->second.first), "give the pressure-viscosity coefficient at one or two "
+                                                                "temperatures, not more");
+  lub.alpha_T1_K = alphas.begin()->first;
+  lub.alpha1_per_Pa = alphas.begin()->second.second;
+  lub.alpha_T2_K = alphas.rbegin()->first;
+  lub.alpha2_per_Pa = alphas.rbegin()->second.second;
+
+  lub.thermal_conductivity_W_per_mK = r.quantity_or("thermal_conductivity", d::thermal_conductivity, 0.13);
+  TableReader::require_positive(r.key_path("thermal_conductivity"), lub.thermal_conductivity_W_per_mK,
+                                r.shown("thermal_conductivity"));
+  lub.specific_heat_J_per_kgK = r.quantity_or("specific_heat", d::specific_heat, 1950.0);
+  TableReader::require_positive(r.key_path("specific_heat"), lub.specific_heat_J_per_kgK, r.shown("specific_heat"));
+  lub.source = r.string_or("source", "inline");
+  r.accept("description");
+  return lub;
+}
+
+namespace {
+const toml::table& database() {
+  static const toml::table db = toml::parse(std::string_view(embedded::lubricants_toml), std::string_view("data/lubricants.toml"));
+  return db;
+}
+} // namespace
+
+std::vector<std::string> lubricant_names() {
+  std::vector<std::string> names;
+  for (const auto& [k, v] : database()) names.emplace_back(k.str());
+  return names;
+}
+
+Lubricant lubricant_from_database(const std::string& name, const std::string& key) {
+  const toml::table* entry = database()[name].as_table();
+  if (entry == nullptr) {
+    const std::string guess = closest_match(name, lubricant_names());
+    throw InputError(key, "\"" + name + "\" is not in the lubricant database" +
+                              (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+  }
+  TableReader r(*entry, "data/lubricants.toml:" + name);
+  Lubricant lub = read_lubricant(r, name);
+  r.finish();
+  return lub;
+}
+
+} // namespace rbsim

@@ -1,0 +1,254 @@
+#include "rbsim/mechanics/roller_bearing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "rbsim/contact/hertz_line.hpp"
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/core/newton.hpp"
+#include "rbsim/mechanics/contact_report.hpp"
+#include "rbsim/mechanics/ring_expansion.hpp"
+
+namespace rbsim {
+
+namespace {
+
+class RollerBearingModel {
+public:
+  RollerBearingModel(const BearingGeometry& g, const OperatingPoint& op, const QuasiStaticOptions& o) : g_(g) {
+    const int Z = g.element_count;
+    n_ = g.slices;
+    slice_length_ = g.element_length_m / n_;
+    const double Ep = reduced_modulus(g.ring_material, g.element_material);
+    slice_stiffness_ = palmgren_stiffness_SI(slice_length_, Ep);
+    for (int k = 0; k < n_; ++k) {
+      const double x = -0.5 * g.element_length_m + (k + 0.5) * slice_length_;
+      slice_x_.push_back(x);
+      crown_.push_back(g.crown_drop_m(x, Ep));
+    }
+    for (int j = 0; j < Z; ++j) psi_.push_back(2.0 * constants::pi * j / Z);
+    v_.assign(Z, 0.0);
+    qi_.assign(static_cast<std::size_t>(Z) * n_, 0.0);
+    qo_.assign(static_cast<std::size_t>(Z) * n_, 0.0);
+    di_.assign(n_, 0.0);
+    kin_ = roller_kinematics(op.inner_speed_rad_s, op.outer_speed_rad_s, g.element_diameter_m, g.pitch_diameter_m);
+    if (o.centrifugal)
+      centrifugal_ = g.element_mass_kg() * kin_.cage_speed_rad_s * kin_.cage_speed_rad_s * 0.5 * g.pitch_diameter_m;
+    if (o.ring_expansion && g.inner_ring_bore_m > 0.0)
+      inner_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.inner_speed_rad_s,
+                                                      0.5 * g.inner_raceway_diameter_m(), 0.5 * g.inner_ring_bore_m);
+    if (o.ring_expansion && g.outer_ring_diameter_m > 0.0)
+      outer_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.outer_speed_rad_s,
+                                                      0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
+    // Clearance shared by the two contacts of a roller; the ring expansions close (inner) or open (outer) it.
+    gap_ = 0.25 * g.radial_clearance_m;
+  }
+
+  void set_force_scale(double s) { force_scale_ = s; }
+  [[nodiscard]] double slice_stiffness() const { return slice_stiffness_; }
+  [[nodiscard]] double slice_length() const { return slice_length_; }
+  [[nodiscard]] int slices() const { return n_; }
+  [[nodiscard]] double centrifugal() const { return centrifugal_; }
+  [[nodiscard]] const RollerKinematics& kinematics() const { return kin_; }
+  [[nodiscard]] const double* inner_loads(int j) const { return &qi_[static_cast<std::size_t>(j) * n_]; }
+  [[nodiscard]] const double* outer_loads(int j) const { return &qo_[static_cast<std::size_t>(j) * n_]; }
+  [[nodiscard]] double azimuth(int j) const { return psi_[j]; }
+  [[nodiscard]] double inner_expansion() const { return inner_expansion_; }
+  [[nodiscard]] double outer_expansion() const { return outer_expansion_; }
+
+  /// Reaction of the rollers on the inner ring (Fy, Fz, My, Mz) for x = (dy, dz, ty, tz).
+  void reaction(const Eigen::VectorXd& x, double out[4]) {
+    out[0] = out[1] = out[2] = out[3] = 0.0;
+    const int Z = static_cast<int>(psi_.size());
+    for (int j = 0; j < Z; ++j) {
+      const double cp = std::cos(psi_[j]), sp = std::sin(psi_[j]);
+      for (int k = 0; k < n_; ++k) {
+        const double X = slice_x_[k];
+        // Radial displacement of the inner raceway towards roller j at slice k.
+        di_[k] = (x[0] + x[3] * X) * cp + (x[1] - x[2] * X) * sp + inner_expansion_;
+      }
+      double* qi = &qi_[static_cast<std::size_t>(j) * n_];
+      double* qo = &qo_[static_cast<std::size_t>(j) * n_];
+      v_[j] = solve_roller(v_[j], qi, qo);
+      for (int k = 0; k < n_; ++k) {
+        const double X = slice_x_[k];
+        const double Fy = -qi[k] * cp, Fz = -qi[k] * sp;
+        out[0] += Fy;
+        out[1] += Fz;
+        out[2] += -X * Fz;
+        out[3] += X * Fy;
+      }
+    }
+  }
+
+private:
+  /// Radial equilibrium of one roller at outward position v: sum(outer) - sum(inner) - Fc = 0.
+  double roller_residual(double v, double* qi, double* qo, double* slope) const {
+    double h = -centrifugal_, dh = 0.0;
+    for (int k = 0; k < n_; ++k) {
+      const double di = di_[k] - v - gap_ - crown_[k];
+      const double dout = v - gap_ - crown_[k] - outer_expansion_;
+      qi[k] = di > 0.0 ? slice_stiffness_ * std::pow(di, palmgren_exponent) : 0.0;
+      qo[k] = dout > 0.0 ? slice_stiffness_ * std::pow(dout, palmgren_exponent) : 0.0;
+      h += qo[k] - qi[k];
+      if (di > 0.0) dh += palmgren_exponent * qi[k] / di;
+      if (dout > 0.0) dh += palmgren_exponent * qo[k] / dout;
+    }
+    *slope = dh;
+    return h;
+  }
+
+  double solve_roller(double v, double* qi, double* qo) const {
+    double slope = 0.0;
+    double h = roller_residual(v, qi, qo, &slope);
+    if (h == 0.0) return v;
+    // Bracket: h is non-decreasing in v.
+    double lo = v, hi = v, step = std::max(1e-7, 1e-4 * g_.element_diameter_m);
+    if (h < 0.0) {
+      while (roller_residual(hi, qi, qo, &slope) < 0.0) { hi += step; step *= 2.0; }
+    } else {
+      while (roller_residual(lo, qi, qo, &slope) > 0.0) { lo -= step; step *= 2.0; }
+    }
+    // Free roller without centrifugal force: any position in the gap carries nothing.
+    if (centrifugal_ == 0.0) {
+      double s2;
+      if (roller_residual(lo, qi, qo, &s2) == 0.0) return lo;
+    }
+    const double tol = 1e-13 * force_scale_;
+    for (int it = 0; it < 200; ++it) {
+      h = roller_residual(v, qi, qo, &slope);
+      if (std::abs(h) <= tol || hi - lo < 1e-16) break;
+      if (h < 0.0) lo = v; else hi = v;
+      double next = slope > 0.0 ? v - h / slope : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      v = next;
+    }
+    roller_residual(v, qi, qo, &slope);
+    return v;
+  }
+
+  const BearingGeometry& g_;
+  int n_ = 1;
+  double slice_length_ = 0.0, slice_stiffness_ = 0.0;
+  std::vector<double> slice_x_, crown_, psi_, v_, qi_, qo_;
+  mutable std::vector<double> di_;
+  RollerKinematics kin_{};
+  double centrifugal_ = 0.0, inner_expansion_ = 0.0, outer_expansion_ = 0.0, gap_ = 0.0;
+  double force_scale_ = 1.0;
+};
+
+std::string state_text(const Eigen::VectorXd& x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "(dy, dz) = (" << x[0] * 1e6 << ", " << x[1] * 1e6 << ") um, (ty, tz) = (" << x[2] * 1e3 << ", " << x[3] * 1e3
+     << ") mrad";
+  return os.str();
+}
+
+} // namespace
+
+QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant& lub, const OperatingPoint& op,
+                                       const QuasiStaticOptions& o) {
+  if (op.axial_load_N != 0.0)
+    throw InputError("operating.axial_load", "a " + to_string(g.type) + " bearing carries no axial load");
+  double applied5[5];
+  applied_load_vector(op, applied5);
+  const double applied[4] = {applied5[1], applied5[2], applied5[3], applied5[4]};
+  RollerBearingModel model(g, op, o);
+  const double L = g.element_length_m;
+  const double Fr = std::hypot(applied[0], applied[1]);
+  const double scale = std::max({Fr, std::hypot(applied[2], applied[3]) / L, 1.0});
+  model.set_force_scale(scale);
+
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
+  if (Fr > 0.0) {
+    const double Q = 4.08 * Fr / g.element_count;
+    const double dr = std::max(0.0, 0.5 * g.radial_clearance_m) +
+                      2.0 * std::pow(Q / (model.slice_stiffness() * g.slices), 1.0 / palmgren_exponent);
+    x[0] = applied[0] / Fr * dr;
+    x[1] = applied[1] / Fr * dr;
+  }
+  numerics::NewtonOptions no;
+  no.max_iterations = o.max_iterations;
+  no.residual_tolerance = Eigen::VectorXd::Constant(4, o.relative_tolerance * scale);
+  no.residual_tolerance[2] = no.residual_tolerance[3] = o.relative_tolerance * scale * L;
+  no.fd_step = Eigen::VectorXd::Constant(4, 1e-11);
+  no.fd_step[2] = no.fd_step[3] = 1e-11 / L;
+  no.max_step = Eigen::VectorXd::Constant(4, 0.01 * g.element_diameter_m);
+  no.max_step[2] = no.max_step[3] = 0.01 * g.element_diameter_m / L;
+  const auto residual = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& r) {
+    double reaction[4];
+    model.reaction(xv, reaction);
+    for (int k = 0; k < 4; ++k) r[k] = applied[k] + reaction[k];
+    return true;
+  };
+  const Eigen::VectorXd start = x;
+  numerics::NewtonSolver solver(4);
+  const numerics::NewtonReport report = solver.solve(residual, x, no);
+  if (!report.converged) {
+    std::ostringstream os;
+    os << "roller bearing equilibrium did not converge after " << report.iterations
+       << " Newton iterations: last residual " << report.residual.transpose() << " (N, N m); started from "
+       << state_text(start) << ", stopped at " << state_text(x);
+    throw SolverError(os.str());
+  }
+  double reaction[4];
+  model.reaction(x, reaction);
+
+  QuasiStaticResult res;
+  res.converged = true;
+  res.iterations = report.iterations;
+  double worst = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    res.applied[k + 1] = applied[k];
+    res.reaction[k + 1] = reaction[k];
+    worst = std::max(worst, std::abs(applied[k] + reaction[k]) / (k < 2 ? scale : scale * L));
+  }
+  res.residual_relative = worst;
+  res.radial_displacement_y_m = x[0];
+  res.radial_displacement_z_m = x[1];
+  res.radial_displacement_m = std::hypot(x[0], x[1]);
+  res.tilt_y_rad = x[2];
+  res.tilt_z_rad = x[3];
+  res.tilt_rad = std::hypot(x[2], x[3]);
+  res.cage_speed_rad_s = model.kinematics().cage_speed_rad_s;
+  res.inner_ring_expansion_m = model.inner_expansion();
+  res.outer_ring_expansion_m = model.outer_expansion();
+  // Load zone (Harris): rollers are loaded where dr cos(psi) exceeds the radial clearance Pd/2.
+  const double half_clearance = 0.5 * g.radial_clearance_m - model.inner_expansion() + model.outer_expansion();
+  if (res.radial_displacement_m > 0.0) {
+    const double c = half_clearance / res.radial_displacement_m;
+    res.load_zone_half_angle_rad = c >= 1.0 ? 0.0 : (c <= -1.0 ? constants::pi : std::acos(c));
+  }
+
+  const double D = g.element_diameter_m;
+  const double gamma = D / g.pitch_diameter_m;
+  const double Ep = reduced_modulus(g.ring_material, g.element_material);
+  const LubricationState ls = lubrication_state(lub, op.lubricant_temperature_K);
+  const double u = model.kinematics().entrainment_m_s;
+  for (int j = 0; j < g.element_count; ++j) {
+    ElementReport e;
+    e.azimuth_rad = model.azimuth(j);
+    e.centrifugal_force_N = model.centrifugal();
+    e.orbital_speed_rad_s = model.kinematics().cage_speed_rad_s;
+    e.spin_speed_rad_s = model.kinematics().roller_speed_rad_s;
+    const double* qi = model.inner_loads(j);
+    const double* qo = model.outer_loads(j);
+    e.inner_slice_loads_N.assign(qi, qi + g.slices);
+    e.outer_slice_loads_N.assign(qo, qo + g.slices);
+    e.inner = report_line_contact(qi, g.slices, model.slice_length(), 0.5 * D * (1.0 - gamma), Ep, u,
+                                  g.element_roughness_m, g.inner_raceway_roughness_m, ls, o);
+    e.outer = report_line_contact(qo, g.slices, model.slice_length(), 0.5 * D * (1.0 + gamma), Ep, u,
+                                  g.element_roughness_m, g.outer_raceway_roughness_m, ls, o);
+    res.max_inner_load_N = std::max(res.max_inner_load_N, e.inner.load_N);
+    res.max_outer_load_N = std::max(res.max_outer_load_N, e.outer.load_N);
+    res.max_inner_pressure_Pa = std::max(res.max_inner_pressure_Pa, e.inner.max_pressure_Pa);
+    res.max_outer_pressure_Pa = std::max(res.max_outer_pressure_Pa, e.outer.max_pressure_Pa);
+    res.elements.push_back(std::move(e));
+  }
+  return res;
+}
+
+} // namespace rbsim

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(rbsim_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rbsim GTest::gtest_main rbsim_warnings)
+  target_compile_definitions(${name} PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rbsim_gtest(unit_tests unit/test_units.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp)
+rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_film.cpp
+            verification/test_equilibrium.cpp)
+rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp)
+
+add_test(NAME validation.hamrock_209_independent
+         COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/hamrock_209.py $<TARGET_FILE:rbsim_cli>)
+add_test(NAME cli.user_journeys
+         COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.py $<TARGET_FILE:rbsim_cli>
+                 ${CMAKE_SOURCE_DIR}/examples)

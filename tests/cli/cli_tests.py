@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""The CLI as a user meets it: every example runs and its outputs parse; bad inputs exit with 2, name the key and
+leave no output behind. Usage: cli_tests.py RBSIM_BINARY EXAMPLES_DIR"""
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+rbsim, examples = str(Path(sys.argv[1]).resolve()), Path(sys.argv[2]).resolve()
+passed = failed = 0
+
+
+def check(name, condition, detail=""):
+    global passed, failed
+    if condition:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL {name}: {detail}")
+
+
+def run(*args, cwd=None):
+    return subprocess.run([rbsim, *args], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+def all_finite(node):
+    if isinstance(node, dict):
+        return all(all_finite(v) for v in node.values())
+    if isinstance(node, list):
+        return all(all_finite(v) for v in node)
+    return not isinstance(node, float) or math.isfinite(node)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    tmp = Path(tmp)
+    # 1. Every shipped example runs, writes parseable outputs, and `rbsim example` reproduces it.
+    for case in sorted(examples.glob("*.toml")):
+        out = tmp / case.stem
+        r = run("run", str(case), "--out", str(out))
+        check(f"run {case.name}", r.returncode == 0, r.stderr)
+        if r.returncode != 0:
+            continue
+        summary = json.loads((out / "summary.json").read_text())
+        qs = summary["quasi_static"]
+        check(f"{case.name} converged", qs["converged"] is True)
+        check(f"{case.name} finite", all_finite(summary))
+        for key in ("radial_m", "axial_m", "tilt_rad"):
+            check(f"{case.name} ring_displacement.{key}", key in qs["ring_displacement"])
+        element = qs["elements"][0]
+        for side in ("inner", "outer"):
+            for key in ("load_N", "contact_angle_deg", "max_pressure_Pa", "half_width_m", "half_length_m",
+                        "approach_m", "film_central_m", "film_min_m", "lambda"):
+                check(f"{case.name} elements[0].{side}.{key}", key in element[side])
+        check(f"{case.name} azimuth", "azimuth_deg" in element)
+        check(f"{case.name} max loads", qs["max_inner_load_N"] > 0 and qs["max_outer_load_N"] > 0)
+        csv_lines = (out / "elements.csv").read_text().strip().splitlines()
+        check(f"{case.name} csv rows", len(csv_lines) == len(qs["elements"]) + 1, len(csv_lines))
+        check(f"{case.name} console table", "quasi-static: converged" in r.stdout, r.stdout)
+        ex = run("example", case.stem)
+        check(f"example {case.stem}", ex.returncode == 0 and ex.stdout == case.read_text())
+        ck = run("check", str(case))
+        check(f"check {case.name}", ck.returncode == 0, ck.stderr)
+
+    # 2. Default output directory is results/<case name>/.
+    r = run("run", str(examples / "p0_needle_bearing.toml"), "--quiet", cwd=tmp)
+    check("default output dir", r.returncode == 0 and (tmp / "results" / "p0_needle_bearing" / "summary.json").exists())
+
+    # 3. Bad inputs: exit code 2, the key in the message, nothing written.
+    base = (examples / "deep_groove_209.toml").read_text()
+    bad_cases = {
+        "bare number for a length": ('element_diameter = "12.7 mm"', 'element_diameter = 12.7', "bearing.element_diameter"),
+        "unknown unit": ('element_diameter = "12.7 mm"', 'element_diameter = "12.7 mn"', "bearing.element_diameter"),
+        "wrong dimension": ('radial_load = "8900 N"', 'radial_load = "8900 mm"', "operating.radial_load"),
+        "misspelled key": ('pitch_diameter = ', 'pitch_diametre = ', "bearing.pitch_diametre"),
+        "negative diameter": ('element_diameter = "12.7 mm"', 'element_diameter = "-12.7 mm"', "bearing.element_diameter"),
+        "balls that overlap": ('element_count = 9', 'element_count = 17', "bearing.element_count"),
+        "osculation <= 0.5": ('inner_groove_radius = "6.604 mm"', 'inner_groove_radius = "6.35 mm"', "bearing.inner_groove_radius"),
+        "clearance too negative to assemble": ('radial_clearance = "15 um"', 'radial_clearance = "-300 um"', "bearing.radial_clearance"),
+        "missing load": ('radial_load = "8900 N"\n', '', "operating.radial_load"),
+        "non-finite value": ('radial_load = "8900 N"', 'radial_load = "inf N"', "operating.radial_load"),
+        "unknown lubricant": ('name = "ISO_VG_68"', 'name = "ISO_VG_680"', "lubricant.name"),
+        "unknown bearing type": ('type = "deep_groove_ball"', 'type = "deep_groove"', "bearing.type"),
+        "missing case name": ('name = "deep_groove_209"\n', '', "case.name"),
+        "unknown analysis": ('analyses = ["quasi_static"]', 'analyses = ["quasistatic"]', "case.analyses"),
+        "temperature without unit": ('temperature = "40 degC"', 'temperature = 40', "lubricant.temperature"),
+        "negative radial load": ('radial_load = "8900 N"', 'radial_load = "-8900 N"', "operating.radial_load"),
+    }
+    for label, (old, new, key) in bad_cases.items():
+        assert old in base, old
+        case = tmp / f"bad_{abs(hash(label))}.toml"
+        case.write_text(base.replace(old, new, 1))
+        out = tmp / f"out_{abs(hash(label))}"
+        r = run("run", str(case), "--out", str(out))
+        check(f"bad input '{label}' exit code", r.returncode == 2, f"{r.returncode} {r.stderr}")
+        check(f"bad input '{label}' names {key}", key in r.stderr, r.stderr)
+        check(f"bad input '{label}' leaves no output", not out.exists())
+        r = run("check", str(case))
+        check(f"check of bad input '{label}'", r.returncode == 2 and key in r.stderr, r.stderr)
+
+    # 4. A single angular-contact bearing with no axial load cannot carry its radial load: input error.
+    acbb = (examples / "p2_spindle_pair.toml").read_text()
+    acbb = acbb.replace('arrangement = "back_to_back"\n', "").replace('row_spacing = "30 mm"\n', "")
+    acbb = acbb.replace('preload = { type = "rigid", force = "360 N" }\n', "").replace('radial_load = "0 N"', 'radial_load = "500 N"')
+    (tmp / "acbb.toml").write_text(acbb)
+    r = run("run", str(tmp / "acbb.toml"), "--out", str(tmp / "acbb_out"))
+    check("single ACBB without axial load", r.returncode == 2 and "operating.axial_load" in r.stderr, r.stderr)
+    check("single ACBB leaves no output", not (tmp / "acbb_out").exists())
+
+    # 5. Missing case file, syntax error, unknown example.
+    r = run("run", str(tmp / "nope.toml"))
+    check("missing file", r.returncode == 2 and "cannot read" in r.stderr, r.stderr)
+    (tmp / "syntax.toml").write_text("[case\nname = 1\n")
+    r = run("run", str(tmp / "syntax.toml"))
+    check("syntax error", r.returncode == 2 and "line" in r.stderr, r.stderr)
+    r = run("example", "no_such_example")
+    check("unknown example", r.returncode == 2, r.stderr)
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)
