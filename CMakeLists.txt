@@ -19,7 +19,10 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_library(rbsim_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false -Wrestrict positives inside libstdc++ string concatenation at -O3
+# (GCC bug 105651), not in rbsim code.
 target_compile_options(rbsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                                $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                                                 $<$<BOOL:${RBSIM_WARNINGS_AS_ERRORS}>:-Werror>)
 
 # Databases in data/ are compiled in.

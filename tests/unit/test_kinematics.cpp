@@ -20,7 +20,7 @@ TEST(Kinematics, OuterRaceControlGivesNoOuterSpin) {
   EXPECT_NEAR(k.spin_to_roll_outer, 0.0, 1e-12);
   EXPECT_GT(std::abs(k.spin_to_roll_inner), 0.1);
   // Jones: tan(beta) = sin(a) / (cos(a) + D/dm) for outer-raceway control.
-  EXPECT_NEAR(std::abs(std::tan(k.pitch_angle_rad)), std::sin(a) / (std::cos(a) + D / dm), 1e-9);
+  EXPECT_NEAR(std::abs(std::tan(k.pitch_angle_rad())), std::sin(a) / (std::cos(a) + D / dm), 1e-9);
   // Classical cage speed with equal angles: (w/2)(1 - gamma), gamma = D cos(a)/dm.
   EXPECT_NEAR(k.cage_speed_rad_s, 0.5 * w * (1.0 - D * std::cos(a) / dm), 1e-9 * w);
 }

@@ -4,8 +4,18 @@
 
 #include "rbsim/contact/hertz_line.hpp"
 #include "rbsim/contact/hertz_point.hpp"
+#include "rbsim/core/elliptic.hpp"
 
 using namespace rbsim;
+
+// The AGM elliptic integrals agree with the standard library's (Carlson) values to round-off.
+TEST(EllipticIntegrals, AgmMatchesStandardLibrary) {
+  for (double k = 0.0; k < 0.99999; k += 0.0137) {
+    const auto ce = numerics::complete_elliptic_integrals(k);
+    EXPECT_NEAR(ce.first, std::comp_ellint_1(k), 1e-13 * std::comp_ellint_1(k)) << k;
+    EXPECT_NEAR(ce.second, std::comp_ellint_2(k), 1e-12) << k; // 1 - sum cancels near k = 1
+  }
+}
 
 // Circular contact (Rx = Ry): Johnson, Contact Mechanics (1985) eq. 4.22-4.23 with E* = E'/2, R = Rx:
 // a = (3 Q R / (4 E*))^(1/3), delta = a^2 / R, p0 = 3 Q / (2 pi a^2).

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "rbsim/core/constants.hpp"
+#include "rbsim/core/elliptic.hpp"
 #include "rbsim/core/errors.hpp"
 
 namespace rbsim {
@@ -12,10 +13,8 @@ namespace {
 // Curvature ratio Ry/Rx produced by the ellipticity k (Johnson, Contact Mechanics, eq. 4.39, with a/b = k):
 //   Ry/Rx = (k^2 E(e) - K(e)) / (K(e) - E(e)),  e^2 = 1 - 1/k^2.
 double curvature_ratio_of(double k) {
-  const double e = std::sqrt(1.0 - 1.0 / (k * k));
-  const double K = std::comp_ellint_1(e);
-  const double E = std::comp_ellint_2(e);
-  return (k * k * E - K) / (K - E);
+  const numerics::CompleteEllipticIntegrals ce = numerics::complete_elliptic_integrals(std::sqrt(1.0 - 1.0 / (k * k)));
+  return (k * k * ce.second - ce.first) / (ce.first - ce.second);
 }
 } // namespace
 
@@ -37,20 +36,51 @@ HertzPointConstants hertz_point_constants(double Rx, double Ry, HertzMethod meth
     c.elliptic_first = c.elliptic_second = constants::pi / 2.0;
     return c;
   }
-  // Solve curvature_ratio_of(k) = ratio for k; the map is monotonic. Bisection on ln k, then Newton polish.
-  double lo = 0.0;
-  double hi = std::log(std::max(2.0, 2.0 * std::pow(ratio, 0.7)));
-  while (curvature_ratio_of(std::exp(hi)) < ratio) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const double k = std::exp(mid);
-    if (k <= 1.0 + 1e-14 || curvature_ratio_of(k) < ratio) lo = mid;
-    else hi = mid;
+  // Solve curvature_ratio_of(k) = ratio for u = ln k; the map is monotonic. Illinois false position on a bracket
+  // around the Hamrock-Brewe estimate converges superlinearly (about 8 evaluations to 1e-15).
+  const double guess = std::log(std::max(1.0 + 1e-9, 1.0339 * std::pow(ratio, 0.6360)));
+  double lo = std::max(1e-12, guess - 0.1), hi = guess + 0.1;
+  const auto f = [&](double u) { return curvature_ratio_of(std::exp(u)) - ratio; };
+  double flo = f(lo), fhi = f(hi);
+  while (flo > 0.0) {
+    lo = std::max(1e-12, lo * 0.5);
+    flo = f(lo);
+    if (lo <= 1e-12) break;
+  }
+  while (fhi < 0.0) {
+    hi += 0.5;
+    fhi = f(hi);
+  }
+  int side = 0;
+  double u = lo;
+  for (int i = 0; i < 100 && hi - lo > 1e-15 * std::max(1.0, hi); ++i) {
+    u = (lo * fhi - hi * flo) / (fhi - flo);
+    const double fu = f(u);
+    if (fu == 0.0) {
+      lo = hi = u;
+      break;
+    }
+    if ((fu < 0.0) == (flo < 0.0)) {
+      lo = u;
+      flo = fu;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = u;
+      fhi = fu;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+    if (std::abs(fu) < 1e-14 * ratio) {
+      lo = hi = u;
+      break;
+    }
   }
   c.ellipticity = std::exp(0.5 * (lo + hi));
-  const double e = std::sqrt(1.0 - 1.0 / (c.ellipticity * c.ellipticity));
-  c.elliptic_first = std::comp_ellint_1(e);
-  c.elliptic_second = std::comp_ellint_2(e);
+  const numerics::CompleteEllipticIntegrals ce =
+      numerics::complete_elliptic_integrals(std::sqrt(1.0 - 1.0 / (c.ellipticity * c.ellipticity)));
+  c.elliptic_first = ce.first;
+  c.elliptic_second = ce.second;
   return c;
 }
 

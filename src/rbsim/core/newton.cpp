@@ -15,7 +15,8 @@ double NewtonSolver::scaled_norm(const Eigen::VectorXd& r, const Eigen::VectorXd
   return m;
 }
 
-NewtonReport NewtonSolver::solve(const ResidualFunction& residual, Eigen::VectorXd& x, const NewtonOptions& options) {
+NewtonReport NewtonSolver::solve(const ResidualFunction& residual, Eigen::VectorXd& x, const NewtonOptions& options,
+                                 const JacobianFunction& jacobian) {
   NewtonReport report;
   if (!residual(x, r_)) {
     report.residual = Eigen::VectorXd::Constant(n_, std::nan(""));
@@ -30,7 +31,8 @@ NewtonReport NewtonSolver::solve(const ResidualFunction& residual, Eigen::Vector
       report.converged = true;
       break;
     }
-    for (int j = 0; j < n_; ++j) {
+    const bool analytic = jacobian && jacobian(x, jacobian_);
+    for (int j = 0; j < n_ && !analytic; ++j) {
       x_trial_ = x;
       x_trial_[j] += options.fd_step[j];
       if (!residual(x_trial_, r_fd_)) {

@@ -27,12 +27,15 @@ struct NewtonReport {
 
 /// residual(x, r) fills r; returns false if x is outside the model's domain (the step is then shortened).
 using ResidualFunction = std::function<bool(const Eigen::VectorXd&, Eigen::VectorXd&)>;
+/// jacobian(x, J) fills dr/dx at x; without it the Jacobian is formed by forward differences.
+using JacobianFunction = std::function<bool(const Eigen::VectorXd&, Eigen::MatrixXd&)>;
 
 class NewtonSolver {
 public:
   explicit NewtonSolver(int size);
   /// Solves residual(x) = 0 starting from x (updated in place).
-  NewtonReport solve(const ResidualFunction& residual, Eigen::VectorXd& x, const NewtonOptions& options);
+  NewtonReport solve(const ResidualFunction& residual, Eigen::VectorXd& x, const NewtonOptions& options,
+                     const JacobianFunction& jacobian = nullptr);
 
 private:
   double scaled_norm(const Eigen::VectorXd& r, const Eigen::VectorXd& tol) const;

@@ -32,13 +32,30 @@ struct GrooveCentre {
 constexpr double table_cos_min = 0.4;
 constexpr int table_intervals = 400;
 
-std::vector<double> stiffness_table(double D, double dm, double Ry, double Ep, double sign, HertzMethod method) {
+std::vector<double> build_stiffness_table(double D, double dm, double Ry, double Ep, double sign, HertzMethod method) {
   std::vector<double> t(table_intervals + 1);
   for (int i = 0; i <= table_intervals; ++i) {
     const double ca = table_cos_min + (1.0 - table_cos_min) * i / table_intervals;
     t[i] = hertz_point_stiffness(0.5 * D * (1.0 + sign * D * ca / dm), Ry, Ep, method);
   }
   return t;
+}
+
+/// The table depends on the geometry only; parameter studies solve the same bearing many times, so each thread
+/// keeps the last few tables (a copy is handed out, so eviction never invalidates a model's table).
+std::vector<double> stiffness_table(double D, double dm, double Ry, double Ep, double sign, HertzMethod method) {
+  struct Entry {
+    std::array<double, 5> key;
+    HertzMethod method;
+    std::vector<double> table;
+  };
+  thread_local std::vector<Entry> cache;
+  const std::array<double, 5> key{D, dm, Ry, Ep, sign};
+  for (const Entry& e : cache)
+    if (e.key == key && e.method == method) return e.table;
+  if (cache.size() >= 16) cache.erase(cache.begin());
+  cache.push_back(Entry{key, method, build_stiffness_table(D, dm, Ry, Ep, sign, method)});
+  return cache.back().table;
 }
 
 double table_stiffness(const std::vector<double>& t, double cos_alpha) {
@@ -55,6 +72,7 @@ struct Row {
 
 struct BallContact {
   double Q = 0.0, n_xi = 0.0, n_eta = 0.0, delta = 0.0, friction = 0.0;
+  double J[2][2] = {{0, 0}, {0, 0}}; ///< d(-Q n)/dc, the contact's stiffness seen by the ball centre
 };
 
 struct BallState {
@@ -64,6 +82,7 @@ struct BallState {
   BallContact outer{};
   BallKinematics kin{};
   double centrifugal = 0.0;
+  double J[2][2] = {{0, 0}, {0, 0}}; ///< dg/dc of the normal forces at the solution
 };
 
 class BallBearingModel {
@@ -149,8 +168,10 @@ public:
 
   /// Total reaction of the balls on the inner ring for the unknowns x; fills out[0..4] (Fx, Fy, Fz, My, Mz) and,
   /// for a spring preload, out[5] = axial load carried by row 2 (in its own contact direction).
-  bool reaction(const Eigen::VectorXd& x, double out[6]) {
+  bool reaction(const Eigen::VectorXd& x, double out[6], Eigen::MatrixXd* jacobian = nullptr) {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
+    const int n = unknowns();
+    if (jacobian != nullptr) jacobian->setZero(n, n);
     const double pre = unknowns() == 6 ? x[5] : preload_offset_;
     for (std::size_t b = 0; b < psi_.size(); ++b) {
       const Row& row = rows_[row_of_[b]];
@@ -184,18 +205,53 @@ public:
         out[4] += point[k][0] * Fy - point[k][1] * Fx;
         if (row_of_[b] == 1) out[5] += -f_xi;
       }
+      if (jacobian != nullptr) add_ball_stiffness(state_[b], row, cp, sp, point, *jacobian);
     }
     return true;
+  }
+
+  /// Condensed stiffness of one ball on the ring unknowns (static condensation of the ball-centre DOFs):
+  /// dR_k/du = J_k (T_k - dc/du), dc/du = -(dg/dc)^-1 sum_k (-J_k T_k), reaction += T_k^T dR_k/du.
+  /// T_k maps the ring unknowns to the local shift of inner groove centre k; T_k^T maps a local force back to the
+  /// global forces and moments (virtual work). Friction and centrifugal terms are left out (a quasi-Newton matrix).
+  void add_ball_stiffness(const BallState& s, const Row& row, double cp, double sp,
+                          const std::array<std::array<double, 3>, max_inner_centres>& point, Eigen::MatrixXd& K) const {
+    const int n = unknowns();
+    Eigen::Matrix<double, 2, 6> T[max_inner_centres];
+    Eigen::Matrix<double, 2, 6> dg_du = Eigen::Matrix<double, 2, 6>::Zero();
+    bool any = false;
+    for (int k = 0; k < inner_count_; ++k) {
+      const double X = point[k][0], Y = point[k][1], Zc = point[k][2];
+      T[k] << row.sign, 0, 0, row.sign * Zc, -row.sign * Y, (rows_.size() == 2 ? 0.5 : 0.0), 0, cp, sp, -X * sp, X * cp, 0;
+      if (s.inner[k].Q <= 0.0) continue;
+      any = true;
+      const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jk(&s.inner[k].J[0][0]);
+      dg_du -= Jk * T[k];
+    }
+    if (!any) return;
+    const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jg(&s.J[0][0]);
+    const double det = Jg.determinant();
+    if (!(std::abs(det) > 0.0)) return;
+    const Eigen::Matrix<double, 2, 6> dc_du = -(Jg.inverse() * dg_du);
+    for (int k = 0; k < inner_count_; ++k) {
+      if (s.inner[k].Q <= 0.0) continue;
+      const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jk(&s.inner[k].J[0][0]);
+      const Eigen::Matrix<double, 2, 6> dR = Jk * (T[k] - dc_du);
+      const Eigen::Matrix<double, 6, 6> block = T[k].transpose() * dR;
+      K.topLeftCorner(5, n) += block.topLeftCorner(5, n);
+      if (n == 6 && &row == &rows_.back() && rows_.size() == 2) K.row(5) -= dR.row(0).head(n);
+    }
   }
 
 private:
   static void contact_force(const GrooveCentre& C, double cx, double ce, BallContact& out, double J[2][2]) {
     const double dx = cx - C.xi, de = ce - C.eta;
-    const double rho = std::hypot(dx, de);
+    const double rho = std::sqrt(dx * dx + de * de);
     out.n_xi = dx / rho;
     out.n_eta = de / rho;
     out.delta = rho - C.free_distance;
     out.Q = 0.0;
+    out.J[0][0] = out.J[0][1] = out.J[1][0] = out.J[1][1] = 0.0;
     if (out.delta <= 0.0) return;
     const double sq = std::sqrt(out.delta);
     const double K = table_stiffness(*C.stiffness_table, std::abs(out.n_eta));
@@ -203,10 +259,11 @@ private:
     const double dQ = 1.5 * K * sq;
     const double t = out.Q / rho;
     // d(-Q n)/dc = -[dQ n n^T + (Q/rho)(I - n n^T)]
-    J[0][0] -= dQ * out.n_xi * out.n_xi + t * (1.0 - out.n_xi * out.n_xi);
-    J[0][1] -= (dQ - t) * out.n_xi * out.n_eta;
-    J[1][0] -= (dQ - t) * out.n_xi * out.n_eta;
-    J[1][1] -= dQ * out.n_eta * out.n_eta + t * (1.0 - out.n_eta * out.n_eta);
+    out.J[0][0] = -(dQ * out.n_xi * out.n_xi + t * (1.0 - out.n_xi * out.n_xi));
+    out.J[0][1] = out.J[1][0] = -(dQ - t) * out.n_xi * out.n_eta;
+    out.J[1][1] = -(dQ * out.n_eta * out.n_eta + t * (1.0 - out.n_eta * out.n_eta));
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) J[a][b] += out.J[a][b];
   }
 
   /// Ball equilibrium residual at centre (cx, ce); returns |g| and the Jacobian of the normal forces.
@@ -246,7 +303,7 @@ private:
     for (int k = 0; k < inner_count_; ++k) add(s.inner[k]);
     add(s.outer);
     g[1] += s.centrifugal;
-    return std::hypot(g[0], g[1]);
+    return std::sqrt(g[0] * g[0] + g[1] * g[1]);
   }
 
   bool solve_ball(BallState& s, const std::array<GrooveCentre, max_inner_centres>& ci, const GrooveCentre& co) {
@@ -304,9 +361,11 @@ private:
       }
       if (!accepted) {
         ball_residual(s, ci, co, s.c_xi, s.c_eta, g, J); // restore state of the current point
+        std::copy(&J[0][0], &J[0][0] + 4, &s.J[0][0]);
         return norm <= 1e-9 * force_scale_;
       }
     }
+    std::copy(&J[0][0], &J[0][0] + 4, &s.J[0][0]);
     return norm <= 1e-9 * force_scale_ || norm <= tol;
   }
 
@@ -371,11 +430,15 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
     if (n == 6) r[5] = reaction[5] - spring_force;
     return true;
   };
+  const auto jacobian = [&](const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
+    double reaction[6];
+    return model.reaction(x, reaction, &J);
+  };
   numerics::NewtonSolver solver(n);
   SolveOutcome out;
   out.x = std::move(x0);
   const Eigen::VectorXd start = out.x;
-  out.report = solver.solve(residual, out.x, no);
+  out.report = solver.solve(residual, out.x, no, jacobian);
   out.scale = scale;
   if (!out.report.converged) {
     std::ostringstream os;

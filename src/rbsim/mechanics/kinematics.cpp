@@ -33,18 +33,20 @@ BallKinematics ball_kinematics(double wi, double wo, double D, double Rc, Contac
     b[2] = wi * ni.n_xi + wo * no.n_xi;
   }
   BallKinematics k;
-  Eigen::Vector3d x = A.fullPivLu().solve(b);
-  if (!x.allFinite() || A.fullPivLu().rank() < 3) {
-    // Pure radial contact with no axial components: spin axis parallel to the bearing axis.
-    Eigen::Matrix2d A2;
-    A2 << ri, 0.5 * D * ni.n_eta, ro, 0.5 * D * no.n_eta;
-    Eigen::Vector2d x2 = A2.fullPivLu().solve(Eigen::Vector2d(wi * ri, wo * ro));
-    x = Eigen::Vector3d(x2[0], x2[1], 0.0);
+  // Closed-form 3x3 solve (Cramer): this runs inside every ball-equilibrium residual.
+  Eigen::Vector3d x;
+  const double det = A.determinant();
+  if (std::abs(det) > 1e-14 * A.cwiseAbs().maxCoeff() * A.cwiseAbs().maxCoeff() * A.cwiseAbs().maxCoeff()) {
+    x = A.inverse() * b;
+  } else {
+    // Pure radial contacts with no axial components: spin axis parallel to the bearing axis.
+    const double a00 = ri, a01 = 0.5 * D * ni.n_eta, a10 = ro, a11 = 0.5 * D * no.n_eta;
+    const double d2 = a00 * a11 - a01 * a10;
+    x = Eigen::Vector3d((wi * ri * a11 - a01 * wo * ro) / d2, (a00 * wo * ro - a10 * wi * ri) / d2, 0.0);
   }
   k.cage_speed_rad_s = x[0];
   k.spin_axial_rad_s = x[1];
   k.spin_radial_rad_s = x[2];
-  k.pitch_angle_rad = std::atan2(x[2], x[1]);
   const auto spin_roll = [&](ContactNormal n, double w) {
     const double rel_xi = x[1] - (w - x[0]); // ball relative to ring (ring turns about xi)
     const double rel_eta = x[2];
@@ -59,6 +61,8 @@ BallKinematics ball_kinematics(double wi, double wo, double D, double Rc, Contac
   k.gyroscopic_moment_Nm = J * x[0] * x[2];
   return k;
 }
+
+double BallKinematics::pitch_angle_rad() const { return std::atan2(spin_radial_rad_s, spin_axial_rad_s); }
 
 RollerKinematics roller_kinematics(double wi, double wo, double D, double dm) {
   const double g = D / dm;

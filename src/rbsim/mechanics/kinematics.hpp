@@ -15,13 +15,14 @@ struct BallKinematics {
   double cage_speed_rad_s = 0.0;   ///< omega_m, orbital speed of the ball centre
   double spin_axial_rad_s = 0.0;   ///< ball angular velocity in the cage frame, xi component
   double spin_radial_rad_s = 0.0;  ///< eta component
-  double pitch_angle_rad = 0.0;    ///< beta, angle of the ball axis to the bearing axis
   double spin_to_roll_inner = 0.0; ///< omega_spin / omega_roll at the inner contact
   double spin_to_roll_outer = 0.0;
   double entrainment_inner_m_s = 0.0; ///< rolling (entrainment) speed at the inner contact centre
   double entrainment_outer_m_s = 0.0;
   /// Gyroscopic moment J omega_m omega_eta about the tangential axis, the contacts must supply it (N m).
   double gyroscopic_moment_Nm = 0.0;
+  /// beta, angle of the ball's rotation axis to the bearing axis.
+  [[nodiscard]] double pitch_angle_rad() const;
 };
 
 /// Pure rolling at both contact centres plus zero spin at the controlling raceway (Jones 1960 race control).
