@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "rbsim/core/constants.hpp"
@@ -423,16 +424,26 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
   no.fd_step[3] = no.fd_step[4] = 1e-10 / Rc;
   no.max_step = Eigen::VectorXd::Constant(n, 0.02 * g.element_diameter_m);
   no.max_step[3] = no.max_step[4] = 0.02 * g.element_diameter_m / Rc;
+  // The condensed Jacobian is formed with every residual; Newton asks for it at the last accepted point.
+  Eigen::VectorXd last_x = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  Eigen::MatrixXd last_J(n, n);
   const auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     double reaction[6];
-    if (!model.reaction(x, reaction)) return false;
+    last_x.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (!model.reaction(x, reaction, &last_J)) return false;
+    last_x = x;
     for (int k = 0; k < 5; ++k) r[k] = applied[k] + reaction[k];
     if (n == 6) r[5] = reaction[5] - spring_force;
     return true;
   };
   const auto jacobian = [&](const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
-    double reaction[6];
-    return model.reaction(x, reaction, &J);
+    if (x != last_x) {
+      double reaction[6];
+      if (!model.reaction(x, reaction, &last_J)) return false;
+      last_x = x;
+    }
+    J = last_J;
+    return true;
   };
   numerics::NewtonSolver solver(n);
   SolveOutcome out;

@@ -1,6 +1,7 @@
 #include "rbsim/mechanics/roller_bearing.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 
@@ -28,11 +29,16 @@ public:
       slice_x_.push_back(x);
       crown_.push_back(g.crown_drop_m(x, Ep));
     }
-    for (int j = 0; j < Z; ++j) psi_.push_back(2.0 * constants::pi * j / Z);
+    for (int j = 0; j < Z; ++j) {
+      psi_.push_back(2.0 * constants::pi * j / Z);
+      cos_psi_.push_back(std::cos(psi_.back()));
+      sin_psi_.push_back(std::sin(psi_.back()));
+    }
     v_.assign(Z, 0.0);
     qi_.assign(static_cast<std::size_t>(Z) * n_, 0.0);
     qo_.assign(static_cast<std::size_t>(Z) * n_, 0.0);
     di_.assign(n_, 0.0);
+    dqi_.assign(n_, 0.0);
     kin_ = roller_kinematics(op.inner_speed_rad_s, op.outer_speed_rad_s, g.element_diameter_m, g.pitch_diameter_m);
     if (o.centrifugal)
       centrifugal_ = g.element_mass_kg() * kin_.cage_speed_rad_s * kin_.cage_speed_rad_s * 0.5 * g.pitch_diameter_m;
@@ -58,12 +64,15 @@ public:
   [[nodiscard]] double inner_expansion() const { return inner_expansion_; }
   [[nodiscard]] double outer_expansion() const { return outer_expansion_; }
 
-  /// Reaction of the rollers on the inner ring (Fy, Fz, My, Mz) for x = (dy, dz, ty, tz).
-  void reaction(const Eigen::VectorXd& x, double out[4]) {
+  /// Reaction of the rollers on the inner ring (Fy, Fz, My, Mz) for x = (dy, dz, ty, tz), and optionally its
+  /// Jacobian by static condensation of each roller's radial DOF:
+  ///   dR/du = -sum_k q'_k g_k (g_k - dv/du)^T,  dv/du = (sum_k q'_k g_k) / (dh/dv),  g_k = d(d_k)/du.
+  void reaction(const Eigen::VectorXd& x, double out[4], Eigen::MatrixXd* jacobian = nullptr) {
     out[0] = out[1] = out[2] = out[3] = 0.0;
+    if (jacobian != nullptr) jacobian->setZero(4, 4);
     const int Z = static_cast<int>(psi_.size());
     for (int j = 0; j < Z; ++j) {
-      const double cp = std::cos(psi_[j]), sp = std::sin(psi_[j]);
+      const double cp = cos_psi_[j], sp = sin_psi_[j];
       for (int k = 0; k < n_; ++k) {
         const double X = slice_x_[k];
         // Radial displacement of the inner raceway towards roller j at slice k.
@@ -71,7 +80,8 @@ public:
       }
       double* qi = &qi_[static_cast<std::size_t>(j) * n_];
       double* qo = &qo_[static_cast<std::size_t>(j) * n_];
-      v_[j] = solve_roller(v_[j], qi, qo);
+      double slope = 0.0;
+      v_[j] = solve_roller(v_[j], qi, qo, &slope);
       for (int k = 0; k < n_; ++k) {
         const double X = slice_x_[k];
         const double Fy = -qi[k] * cp, Fz = -qi[k] * sp;
@@ -80,60 +90,82 @@ public:
         out[2] += -X * Fz;
         out[3] += X * Fy;
       }
+      if (jacobian == nullptr || !(slope > 0.0)) continue;
+      // g_k = a + X_k b with a = (cp, sp, 0, 0), b = (0, 0, -sp, cp): the sums over slices reduce to three moments
+      // of the slice stiffness, S0 = sum q'_k, S1 = sum q'_k X_k, S2 = sum q'_k X_k^2.
+      double S0 = 0.0, S1 = 0.0, S2 = 0.0;
+      for (int k = 0; k < n_; ++k) {
+        const double X = slice_x_[k];
+        S0 += dqi_[k];
+        S1 += dqi_[k] * X;
+        S2 += dqi_[k] * X * X;
+      }
+      if (S0 == 0.0) continue;
+      const Eigen::Vector4d a(cp, sp, 0.0, 0.0), b(0.0, 0.0, -sp, cp);
+      const Eigen::Vector4d sum_qg = S0 * a + S1 * b;
+      jacobian->noalias() -= S0 * a * a.transpose() + S1 * (a * b.transpose() + b * a.transpose()) +
+                             S2 * b * b.transpose() - sum_qg * sum_qg.transpose() / slope;
     }
   }
 
-private:
   /// Radial equilibrium of one roller at outward position v: sum(outer) - sum(inner) - Fc = 0.
   double roller_residual(double v, double* qi, double* qo, double* slope) const {
     double h = -centrifugal_, dh = 0.0;
+    // Neighbouring slices often have the same approach (no tilt, no crowning): reuse the last power evaluation.
+    double last_di = std::numeric_limits<double>::quiet_NaN(), last_qi = 0.0;
+    double last_do = std::numeric_limits<double>::quiet_NaN(), last_qo = 0.0;
     for (int k = 0; k < n_; ++k) {
       const double di = di_[k] - v - gap_ - crown_[k];
       const double dout = v - gap_ - crown_[k] - outer_expansion_;
-      qi[k] = di > 0.0 ? slice_stiffness_ * std::pow(di, palmgren_exponent) : 0.0;
-      qo[k] = dout > 0.0 ? slice_stiffness_ * std::pow(dout, palmgren_exponent) : 0.0;
+      if (di != last_di) {
+        last_di = di;
+        last_qi = di > 0.0 ? slice_stiffness_ * std::pow(di, palmgren_exponent) : 0.0;
+      }
+      if (dout != last_do) {
+        last_do = dout;
+        last_qo = dout > 0.0 ? slice_stiffness_ * std::pow(dout, palmgren_exponent) : 0.0;
+      }
+      qi[k] = last_qi;
+      qo[k] = last_qo;
       h += qo[k] - qi[k];
-      if (di > 0.0) dh += palmgren_exponent * qi[k] / di;
+      dqi_[k] = di > 0.0 ? palmgren_exponent * qi[k] / di : 0.0;
+      dh += dqi_[k];
       if (dout > 0.0) dh += palmgren_exponent * qo[k] / dout;
     }
     *slope = dh;
     return h;
   }
 
-  double solve_roller(double v, double* qi, double* qo) const {
-    double slope = 0.0;
-    double h = roller_residual(v, qi, qo, &slope);
-    if (h == 0.0) return v;
-    // Bracket: h is non-decreasing in v.
-    double lo = v, hi = v, step = std::max(1e-7, 1e-4 * g_.element_diameter_m);
-    if (h < 0.0) {
-      while (roller_residual(hi, qi, qo, &slope) < 0.0) { hi += step; step *= 2.0; }
-    } else {
-      while (roller_residual(lo, qi, qo, &slope) > 0.0) { lo -= step; step *= 2.0; }
-    }
-    // Free roller without centrifugal force: any position in the gap carries nothing.
-    if (centrifugal_ == 0.0) {
-      double s2;
-      if (roller_residual(lo, qi, qo, &s2) == 0.0) return lo;
-    }
+  /// Newton on the roller's radial position from the last solution, safeguarded by a bracket that is widened
+  /// outward or inward only when a Newton step leaves it (h is non-decreasing in v).
+  double solve_roller(double v, double* qi, double* qo, double* slope) const {
     const double tol = 1e-13 * force_scale_;
-    for (int it = 0; it < 200; ++it) {
-      h = roller_residual(v, qi, qo, &slope);
-      if (std::abs(h) <= tol || hi - lo < 1e-16) break;
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    double step = std::max(1e-8, 1e-5 * g_.element_diameter_m);
+    double h = roller_residual(v, qi, qo, slope);
+    for (int it = 0; it < 200 && std::abs(h) > tol; ++it) {
       if (h < 0.0) lo = v; else hi = v;
-      double next = slope > 0.0 ? v - h / slope : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      double next = *slope > 0.0 ? v - h / *slope : std::numeric_limits<double>::quiet_NaN();
+      if (!(next > lo && next < hi)) {
+        if (std::isfinite(lo) && std::isfinite(hi)) {
+          next = 0.5 * (lo + hi);
+        } else {
+          next = h < 0.0 ? v + step : v - step;
+          step *= 2.0;
+        }
+      }
+      if (next == v) break;
       v = next;
+      h = roller_residual(v, qi, qo, slope);
     }
-    roller_residual(v, qi, qo, &slope);
     return v;
   }
 
   const BearingGeometry& g_;
   int n_ = 1;
   double slice_length_ = 0.0, slice_stiffness_ = 0.0;
-  std::vector<double> slice_x_, crown_, psi_, v_, qi_, qo_;
-  mutable std::vector<double> di_;
+  std::vector<double> slice_x_, crown_, psi_, cos_psi_, sin_psi_, v_, qi_, qo_;
+  mutable std::vector<double> di_, dqi_;
   RollerKinematics kin_{};
   double centrifugal_ = 0.0, inner_expansion_ = 0.0, outer_expansion_ = 0.0, gap_ = 0.0;
   double force_scale_ = 1.0;
@@ -178,15 +210,28 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
   no.fd_step[2] = no.fd_step[3] = 1e-11 / L;
   no.max_step = Eigen::VectorXd::Constant(4, 0.01 * g.element_diameter_m);
   no.max_step[2] = no.max_step[3] = 0.01 * g.element_diameter_m / L;
+  // The Jacobian is formed with every residual; Newton asks for it at the last accepted point, so it is reused.
+  Eigen::VectorXd last_x = Eigen::VectorXd::Constant(4, std::numeric_limits<double>::quiet_NaN());
+  Eigen::MatrixXd last_J(4, 4);
   const auto residual = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& r) {
     double reaction[4];
-    model.reaction(xv, reaction);
+    model.reaction(xv, reaction, &last_J);
+    last_x = xv;
     for (int k = 0; k < 4; ++k) r[k] = applied[k] + reaction[k];
+    return true;
+  };
+  const auto jacobian = [&](const Eigen::VectorXd& xv, Eigen::MatrixXd& J) {
+    if (xv != last_x) {
+      double reaction[4];
+      model.reaction(xv, reaction, &last_J);
+      last_x = xv;
+    }
+    J = last_J;
     return true;
   };
   const Eigen::VectorXd start = x;
   numerics::NewtonSolver solver(4);
-  const numerics::NewtonReport report = solver.solve(residual, x, no);
+  const numerics::NewtonReport report = solver.solve(residual, x, no, jacobian);
   if (!report.converged) {
     std::ostringstream os;
     os << "roller bearing equilibrium did not converge after " << report.iterations

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Times rbsim's quasi-static solvers (Google Benchmark) and the same equations in SciPy on the same cases, in one
+# run, and checks that both give the same loads. Prints a Markdown table for docs/performance.md.
+# Usage: bench/run_benchmarks.sh   (after a release build: cmake --preset release && cmake --build --preset release)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/bin
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$bin/bench_quasi_static" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$tmp/gbench.json" --benchmark_out_format=json > /dev/null
+/usr/bin/python3 bench/scipy_quasi_static.py 10 > "$tmp/scipy.json"
+"$bin/rbsim" run bench/cases/acbb_20_balls_at_speed.toml --out "$tmp/acbb" --quiet
+sed 's/radial_load = "2580 N"/radial_load = "3000 N"/' examples/p0_needle_bearing.toml > "$tmp/p0_3000.toml"
+"$bin/rbsim" run "$tmp/p0_3000.toml" --out "$tmp/needle" --quiet
+/usr/bin/python3 - "$tmp" <<'PY'
+import json, sys, platform, subprocess
+tmp = sys.argv[1]
+g = {b["name"]: b for b in json.load(open(f"{tmp}/gbench.json"))["benchmarks"] if b.get("aggregate_name") == "median"}
+s = json.load(open(f"{tmp}/scipy.json"))
+cpu = subprocess.run(["sh", "-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"], capture_output=True, text=True).stdout.strip()
+print(f"machine: {cpu}, {subprocess.run(['nproc'], capture_output=True, text=True).stdout.strip()} cores; Release (-O3)")
+print("| case | rbsim median per solve | SciPy root (hybr) median | speed-up | max inner load rbsim / SciPy (N) |")
+print("|---|---|---|---|---|")
+rows = [("20-ball ACBB at 10 000 rpm, 5-DOF + 2 per ball", "BM_AngularContact20BallsAtSpeed_median", "acbb_20_balls_at_speed", "acbb"),
+        ("P0 26 needles x 20 slices, 4-DOF + 1 per needle", "BM_Needle26Sliced20_median", "needle_26_sliced_20", "needle")]
+for label, gname, sname, out in rows:
+    t_rb = g[gname]["real_time"] * {"us": 1e-6, "ms": 1e-3, "ns": 1e-9}[g[gname]["time_unit"]]
+    t_sp = s[sname]["median_s"]
+    q_rb = json.load(open(f"{tmp}/{out}/summary.json"))["quasi_static"]["max_inner_load_N"]
+    q_sp = s[sname]["max_inner_load_N"]
+    ok = "" if s[sname]["success"] and abs(q_rb / q_sp - 1) < 1e-8 else " (MISMATCH)"
+    print(f"| {label} | {t_rb * 1e6:.1f} us | {t_sp * 1e3:.2f} ms | {t_sp / t_rb:.0f}x | {q_rb:.6f} / {q_sp:.6f}{ok} |")
+for name in ("BM_SpindlePairRigidPreload_median", "BM_HertzPointExact_median"):
+    print(f"| {name.replace('_median', '')} | {g[name]['real_time']:.2f} {g[name]['time_unit']} | | | |")
+PY
