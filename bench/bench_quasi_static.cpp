@@ -10,7 +10,9 @@
 
 namespace {
 
-rbsim::Case load(const std::string& relative) { return rbsim::load_case_file(std::string(RBSIM_SOURCE_DIR) + "/" + relative); }
+rbsim::Case load(const std::string& relative) {
+  return rbsim::load_case_file(std::string(RBSIM_SOURCE_DIR) + "/" + relative);
+}
 
 void BM_AngularContact20BallsAtSpeed(benchmark::State& state) {
   const rbsim::Case c = load("bench/cases/acbb_20_balls_at_speed.toml");

@@ -21,7 +21,8 @@ constexpr int exit_model_error = 3;
 int run_command(const std::string& case_path, const std::string& out_dir, bool quiet) {
   const rbsim::Case c = rbsim::load_case_file(case_path);
   const rbsim::Results r = rbsim::run_case(c);
-  const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+  const std::filesystem::path dir =
+      out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
   rbsim::write_results(dir, c, r);
   if (!quiet) std::cout << rbsim::console_table(c, r) << "results written to " << dir.string() << "/\n";
   return 0;

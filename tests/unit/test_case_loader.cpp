@@ -41,9 +41,7 @@ std::string replaced(const std::string& from, const std::string& to) {
 std::string error_key(const std::string& text) {
   try {
     load_case_string(text);
-  } catch (const InputError& e) {
-    return e.key();
-  }
+  } catch (const InputError& e) { return e.key(); }
   return "(no error)";
 }
 } // namespace
@@ -61,7 +59,8 @@ TEST(CaseLoader, ErrorsNameTheKey) {
   EXPECT_EQ(error_key(replaced("\"12.7 mm\"", "12.7")), "bearing.element_diameter");
   EXPECT_EQ(error_key(replaced("\"12.7 mm\"", "\"12.7 mmm\"")), "bearing.element_diameter");
   EXPECT_EQ(error_key(replaced("\"12.7 mm\"", "\"12.7 N\"")), "bearing.element_diameter");
-  EXPECT_EQ(error_key(replaced("pitch_diameter", "pitch_diamter")), "bearing.pitch_diameter"); // names the misspelling too
+  EXPECT_EQ(error_key(replaced("pitch_diameter", "pitch_diamter")),
+            "bearing.pitch_diameter"); // names the misspelling too
   EXPECT_EQ(error_key(replaced("axial_load = \"0 N\"", "")), "operating.axial_load");
   EXPECT_EQ(error_key(replaced("\"ISO_VG_68\"", "\"ISO_VG_69\"")), "lubricant.name");
   EXPECT_EQ(error_key(replaced("\"deep_groove_ball\"", "\"deep_grove_ball\"")), "bearing.type");
@@ -101,6 +100,7 @@ TEST(CaseLoader, InlineMaterialAndLubricant) {
 }
 
 TEST(CaseLoader, EveryExampleLoads) {
-  for (const char* name : {"deep_groove_209", "p0_needle_bearing", "p1_split_inner_ring", "p2_spindle_pair", "p3_nu232"})
+  for (const char* name :
+       {"deep_groove_209", "p0_needle_bearing", "p1_split_inner_ring", "p2_spindle_pair", "p3_nu232"})
     EXPECT_NO_THROW(test::example_case(name)) << name;
 }

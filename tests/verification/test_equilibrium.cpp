@@ -100,8 +100,8 @@ TEST(Equilibrium, CentrifugalForceLoadsTheOuterRaceway) {
   const ElementReport& top = q.elements[0];
   EXPECT_NEAR(top.outer.load_N - top.inner.load_N, top.centrifugal_force_N, 1e-6 * top.outer.load_N);
   const double omega_c = q.cage_speed_rad_s;
-  EXPECT_NEAR(top.centrifugal_force_N, c.bearing.element_mass_kg() * omega_c * omega_c * 0.5 * c.bearing.pitch_diameter_m,
-              1e-9);
+  EXPECT_NEAR(top.centrifugal_force_N,
+              c.bearing.element_mass_kg() * omega_c * omega_c * 0.5 * c.bearing.pitch_diameter_m, 1e-9);
 }
 
 TEST(Equilibrium, NonAssemblableInterferenceIsAnInputError) {
@@ -110,9 +110,7 @@ TEST(Equilibrium, NonAssemblableInterferenceIsAnInputError) {
   try {
     solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "bearing.radial_clearance");
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.key(), "bearing.radial_clearance"); }
   c.bearing.radial_clearance_m = -2e-6; // mild preload: fine
   EXPECT_NO_THROW(solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options));
 }

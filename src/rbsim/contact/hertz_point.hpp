@@ -6,17 +6,17 @@ namespace rbsim {
 enum class HertzMethod { exact, hamrock_brewe };
 
 struct HertzPointConstants {
-  double ellipticity = 1.0;           ///< k = a/b (a: semi-axis across the rolling direction)
-  double elliptic_first = 0.0;        ///< complete elliptic integral of the first kind, F (Hamrock) = K(e)
-  double elliptic_second = 0.0;       ///< second kind, E(e)
-  double effective_radius_m = 0.0;    ///< R, 1/R = 1/Rx + 1/Ry
+  double ellipticity = 1.0;        ///< k = a/b (a: semi-axis across the rolling direction)
+  double elliptic_first = 0.0;     ///< complete elliptic integral of the first kind, F (Hamrock) = K(e)
+  double elliptic_second = 0.0;    ///< second kind, E(e)
+  double effective_radius_m = 0.0; ///< R, 1/R = 1/Rx + 1/Ry
 };
 
 struct HertzPointResult {
-  double semi_major_m = 0.0;   ///< a, across the rolling direction
-  double semi_minor_m = 0.0;   ///< b, in the rolling direction
+  double semi_major_m = 0.0; ///< a, across the rolling direction
+  double semi_minor_m = 0.0; ///< b, in the rolling direction
   double max_pressure_Pa = 0.0;
-  double approach_m = 0.0;     ///< mutual approach of distant points
+  double approach_m = 0.0;          ///< mutual approach of distant points
   double stiffness_N_per_m15 = 0.0; ///< K in Q = K delta^1.5
 };
 

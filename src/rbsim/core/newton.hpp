@@ -21,8 +21,8 @@ struct NewtonOptions {
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;
-  double residual_norm = 0.0;        ///< max_k |r_k| / tol_k at exit
-  Eigen::VectorXd residual;          ///< last residual
+  double residual_norm = 0.0; ///< max_k |r_k| / tol_k at exit
+  Eigen::VectorXd residual;   ///< last residual
 };
 
 /// residual(x, r) fills r; returns false if x is outside the model's domain (the step is then shortened).

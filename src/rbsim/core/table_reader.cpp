@@ -26,12 +26,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::string node_text(const toml::node& n) {
   if (const auto* s = n.as_string()) return "\"" + s->get() + "\"";
   std::ostringstream os;
-  if (const auto* i = n.as_integer()) os << i->get();
-  else if (const auto* f = n.as_floating_point()) os << f->get();
-  else if (const auto* b = n.as_boolean()) os << (b->get() ? "true" : "false");
-  else if (n.is_table()) os << "a table";
-  else if (n.is_array()) os << "an array";
-  else os << "a value";
+  if (const auto* i = n.as_integer())
+    os << i->get();
+  else if (const auto* f = n.as_floating_point())
+    os << f->get();
+  else if (const auto* b = n.as_boolean())
+    os << (b->get() ? "true" : "false");
+  else if (n.is_table())
+    os << "a table";
+  else if (n.is_array())
+    os << "an array";
+  else
+    os << "a value";
   return os.str();
 }
 } // namespace
@@ -68,9 +74,9 @@ const toml::node& TableReader::node(std::string_view key) const {
     for (const auto& [k, v] : *table_)
       if (used_.count(std::string(k.str())) == 0) present.emplace_back(k.str());
     const std::string guess = closest_match(key, present);
-    throw InputError(key_path(key), "required key is missing" +
-                                        (guess.empty() ? std::string()
-                                                       : " (found \"" + key_path(guess) + "\": misspelled?)"));
+    throw InputError(key_path(key),
+                     "required key is missing" +
+                         (guess.empty() ? std::string() : " (found \"" + key_path(guess) + "\": misspelled?)"));
   }
   used_.insert(std::string(key));
   return *n;
@@ -85,17 +91,15 @@ double TableReader::quantity(std::string_view key, const units::Dimension& d) {
   const toml::node& n = node(key);
   const std::string k = key_path(key);
   if (n.is_number()) {
-    throw InputError(k, node_text(n) + " is a bare number; a " + units::describe(d) +
-                            " needs a unit, e.g. \"" + node_text(n) + " <unit>\" as a string");
+    throw InputError(k, node_text(n) + " is a bare number; a " + units::describe(d) + " needs a unit, e.g. \"" +
+                            node_text(n) + " <unit>\" as a string");
   }
   const auto* s = n.as_string();
   if (s == nullptr) throw InputError(k, node_text(n) + " is not a quantity string such as \"24 mm\"");
   units::Quantity q;
   try {
     q = units::parse_quantity(s->get());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(k, "\"" + s->get() + "\": " + e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw InputError(k, "\"" + s->get() + "\": " + e.what()); }
   if (q.dimension == units::dim::none && d != units::dim::none)
     throw InputError(k, "\"" + s->get() + "\" has no unit; a " + units::describe(d) + " needs one");
   if (q.dimension != d)
@@ -117,8 +121,10 @@ std::optional<double> TableReader::optional_quantity(std::string_view key, const
 double TableReader::number(std::string_view key) {
   const toml::node& n = node(key);
   double v = 0.0;
-  if (const auto* i = n.as_integer()) v = static_cast<double>(i->get());
-  else if (const auto* f = n.as_floating_point()) v = f->get();
+  if (const auto* i = n.as_integer())
+    v = static_cast<double>(i->get());
+  else if (const auto* f = n.as_floating_point())
+    v = f->get();
   else if (const auto* s = n.as_string()) {
     try {
       v = units::parse_number(s->get());
@@ -222,8 +228,8 @@ void TableReader::finish() const {
     const std::string key(k.str());
     if (used_.count(key) != 0) continue;
     const std::string guess = closest_match(key, known);
-    throw InputError(key_path(key), "unknown key" + (guess.empty() ? std::string() : " (did you mean \"" +
-                                                                                          key_path(guess) + "\"?)"));
+    throw InputError(key_path(key),
+                     "unknown key" + (guess.empty() ? std::string() : " (did you mean \"" + key_path(guess) + "\"?)"));
   }
 }
 

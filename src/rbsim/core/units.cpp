@@ -121,7 +121,9 @@ const std::map<std::string, Atom, std::less<>>& atoms() {
       // temperature: K is a scale; degC and degF alone are absolute temperatures
       {"K", {1.0, temperature}},
       {"degC", {1.0, temperature, constants::zero_celsius_K}},
-      {"\xC2\xB0""C", {1.0, temperature, constants::zero_celsius_K}},
+      {"\xC2\xB0"
+       "C",
+       {1.0, temperature, constants::zero_celsius_K}},
       {"degF", {5.0 / 9.0, temperature, 459.67 * 5.0 / 9.0}},
   };
   return table;
@@ -261,10 +263,10 @@ Quantity parse_quantity(std::string_view text) {
   std::size_t split = 0;
   while (split < text.size()) {
     const char c = text[split];
-    const bool numeric = (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' ||
-                         ((c == 'e' || c == 'E') && split + 1 < text.size() &&
-                          ((text[split + 1] >= '0' && text[split + 1] <= '9') || text[split + 1] == '-' ||
-                           text[split + 1] == '+'));
+    const bool numeric =
+        (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' ||
+        ((c == 'e' || c == 'E') && split + 1 < text.size() &&
+         ((text[split + 1] >= '0' && text[split + 1] <= '9') || text[split + 1] == '-' || text[split + 1] == '+'));
     if (!numeric) break;
     ++split;
   }

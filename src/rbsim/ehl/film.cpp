@@ -34,7 +34,8 @@ FilmResult point_contact_film(const FilmInputs& in, const FilmOptions& o) {
   const double G = in.pressure_viscosity_per_Pa * in.reduced_modulus_Pa;
   const double W = in.load_N / (in.reduced_modulus_Pa * in.Rx_m * in.Rx_m);
   const double k = in.ellipticity;
-  const double Hc = 2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) * (1.0 - 0.61 * std::exp(-0.73 * k));
+  const double Hc =
+      2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) * (1.0 - 0.61 * std::exp(-0.73 * k));
   const double Hm = 3.63 * std::pow(U, 0.68) * std::pow(G, 0.49) * std::pow(W, -0.073) * (1.0 - std::exp(-0.68 * k));
   r.thermal_factor = thermal_factor(in, o);
   r.starvation_factor = starvation_factor(in, o, Hc);

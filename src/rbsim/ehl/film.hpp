@@ -14,15 +14,15 @@ struct FilmOptions {
 };
 
 struct FilmInputs {
-  double entrainment_speed_m_per_s = 0.0; ///< u = (u1 + u2)/2
-  double viscosity_Pa_s = 0.0;            ///< eta_0 at inlet temperature
-  double pressure_viscosity_per_Pa = 0.0; ///< alpha
-  double reduced_modulus_Pa = 0.0;        ///< E'
-  double Rx_m = 0.0;                      ///< effective radius in the rolling direction
-  double load_N = 0.0;                    ///< contact load (point) or slice load (line)
-  double ellipticity = 1.0;               ///< point contact k = a/b
-  double length_m = 0.0;                  ///< line contact: length carrying load_N
-  double half_width_m = 0.0;              ///< Hertz semi-axis in the rolling direction (starvation)
+  double entrainment_speed_m_per_s = 0.0;      ///< u = (u1 + u2)/2
+  double viscosity_Pa_s = 0.0;                 ///< eta_0 at inlet temperature
+  double pressure_viscosity_per_Pa = 0.0;      ///< alpha
+  double reduced_modulus_Pa = 0.0;             ///< E'
+  double Rx_m = 0.0;                           ///< effective radius in the rolling direction
+  double load_N = 0.0;                         ///< contact load (point) or slice load (line)
+  double ellipticity = 1.0;                    ///< point contact k = a/b
+  double length_m = 0.0;                       ///< line contact: length carrying load_N
+  double half_width_m = 0.0;                   ///< Hertz semi-axis in the rolling direction (starvation)
   double thermal_conductivity_W_per_mK = 0.13; ///< oil, thermal correction
   double temperature_viscosity_per_K = 0.03;   ///< beta = -dln(eta)/dT, thermal correction
 };

@@ -19,18 +19,22 @@ std::string mm(double m) {
 
 std::string to_string(BearingType t) {
   switch (t) {
-  case BearingType::deep_groove_ball: return "deep_groove_ball";
-  case BearingType::angular_contact_ball: return "angular_contact_ball";
-  case BearingType::split_inner_ring_ball: return "split_inner_ring_ball";
-  case BearingType::cylindrical_roller: return "cylindrical_roller";
-  case BearingType::needle_full_complement: return "needle_full_complement";
+  case BearingType::deep_groove_ball:
+    return "deep_groove_ball";
+  case BearingType::angular_contact_ball:
+    return "angular_contact_ball";
+  case BearingType::split_inner_ring_ball:
+    return "split_inner_ring_ball";
+  case BearingType::cylindrical_roller:
+    return "cylindrical_roller";
+  case BearingType::needle_full_complement:
+    return "needle_full_complement";
   }
   return "unknown";
 }
 
 double BearingGeometry::free_contact_angle_rad() const {
-  if (type == BearingType::angular_contact_ball || type == BearingType::split_inner_ring_ball)
-    return contact_angle_rad;
+  if (type == BearingType::angular_contact_ball || type == BearingType::split_inner_ring_ball) return contact_angle_rad;
   if (type == BearingType::deep_groove_ball && radial_clearance_m > 0.0)
     return std::acos(1.0 - radial_clearance_m / (2.0 * groove_centre_distance_m()));
   return 0.0;
@@ -55,7 +59,8 @@ double BearingGeometry::outer_raceway_diameter_m() const {
 
 double BearingGeometry::element_mass_kg() const {
   const double D = element_diameter_m;
-  const double volume = is_ball(type) ? constants::pi * D * D * D / 6.0 : constants::pi * D * D / 4.0 * element_length_m;
+  const double volume =
+      is_ball(type) ? constants::pi * D * D * D / 6.0 : constants::pi * D * D / 4.0 * element_length_m;
   return element_material.density_kg_per_m3 * volume;
 }
 
@@ -67,7 +72,8 @@ double BearingGeometry::element_inertia_kg_m2() const {
 double BearingGeometry::crown_drop_m(double x, double reduced_modulus) const {
   const double half = 0.5 * element_length_m;
   switch (crowning.kind) {
-  case CrowningKind::none: return 0.0;
+  case CrowningKind::none:
+    return 0.0;
   case CrowningKind::circular: {
     const double half_flat = 0.5 * crowning.flat_length_m;
     const double ax = std::abs(x);
@@ -87,10 +93,12 @@ double BearingGeometry::crown_drop_m(double x, double reduced_modulus) const {
 
 void validate(BearingGeometry& g) {
   const bool ball = is_ball(g.type);
-  if (g.element_count < 3) throw InputError("bearing.element_count", std::to_string(g.element_count) + " must be at least 3");
+  if (g.element_count < 3)
+    throw InputError("bearing.element_count", std::to_string(g.element_count) + " must be at least 3");
   if (!(g.element_diameter_m > 0.0))
     throw InputError("bearing.element_diameter", mm(g.element_diameter_m) + " must be positive");
-  if (!(g.pitch_diameter_m > 0.0)) throw InputError("bearing.pitch_diameter", mm(g.pitch_diameter_m) + " must be positive");
+  if (!(g.pitch_diameter_m > 0.0))
+    throw InputError("bearing.pitch_diameter", mm(g.pitch_diameter_m) + " must be positive");
   if (!(g.pitch_diameter_m > 2.0 * g.element_diameter_m))
     throw InputError("bearing.pitch_diameter", mm(g.pitch_diameter_m) + " must exceed twice the element diameter (" +
                                                    mm(2.0 * g.element_diameter_m) + ") for a positive inner raceway");
@@ -103,30 +111,32 @@ void validate(BearingGeometry& g) {
     g.circumferential_play_m = g.element_count * gap;
     if (g.circumferential_play_m < 0.0)
       throw InputError("bearing.pitch_diameter",
-                       mm(g.pitch_diameter_m) + " is too small for " + std::to_string(g.element_count) + " needles of " +
-                           mm(g.element_diameter_m) + ": neighbours overlap, circumferential play " +
+                       mm(g.pitch_diameter_m) + " is too small for " + std::to_string(g.element_count) +
+                           " needles of " + mm(g.element_diameter_m) + ": neighbours overlap, circumferential play " +
                            mm(g.circumferential_play_m) + " (the pitch diameter must be at least " +
                            mm(g.element_diameter_m / std::sin(constants::pi / g.element_count)) + ")");
     if (g.circumferential_play_m >= g.element_diameter_m)
-      throw InputError("bearing.element_count", std::to_string(g.element_count) +
-                                                    " needles leave a circumferential play of " +
-                                                    mm(g.circumferential_play_m) +
-                                                    ", enough for another needle: not a full complement");
+      throw InputError("bearing.element_count",
+                       std::to_string(g.element_count) + " needles leave a circumferential play of " +
+                           mm(g.circumferential_play_m) + ", enough for another needle: not a full complement");
   } else if (!(gap > 0.0)) {
-    throw InputError("bearing.element_count",
-                     std::to_string(g.element_count) + " elements of " + mm(g.element_diameter_m) +
-                         " overlap on a pitch circle of " + mm(g.pitch_diameter_m) + " (centre distance " + mm(chord) +
-                         "); at most " +
-                         std::to_string(static_cast<int>(constants::pi / std::asin(g.element_diameter_m / g.pitch_diameter_m))) +
-                         " fit");
+    throw InputError(
+        "bearing.element_count",
+        std::to_string(g.element_count) + " elements of " + mm(g.element_diameter_m) +
+            " overlap on a pitch circle of " + mm(g.pitch_diameter_m) + " (centre distance " + mm(chord) +
+            "); at most " +
+            std::to_string(static_cast<int>(constants::pi / std::asin(g.element_diameter_m / g.pitch_diameter_m))) +
+            " fit");
   }
   if (ball) {
     if (!(g.inner_groove_radius_m > 0.5 * g.element_diameter_m))
       throw InputError("bearing.inner_groove_radius", mm(g.inner_groove_radius_m) + " gives an osculation of " +
-                                                          std::to_string(g.inner_osculation()) + "; it must exceed 0.5");
+                                                          std::to_string(g.inner_osculation()) +
+                                                          "; it must exceed 0.5");
     if (!(g.outer_groove_radius_m > 0.5 * g.element_diameter_m))
       throw InputError("bearing.outer_groove_radius", mm(g.outer_groove_radius_m) + " gives an osculation of " +
-                                                          std::to_string(g.outer_osculation()) + "; it must exceed 0.5");
+                                                          std::to_string(g.outer_osculation()) +
+                                                          "; it must exceed 0.5");
     if (g.inner_osculation() > 0.6)
       throw InputError("bearing.inner_groove_radius", "osculation " + std::to_string(g.inner_osculation()) +
                                                           " is outside the ball-bearing range (0.5, 0.6]");
@@ -137,8 +147,8 @@ void validate(BearingGeometry& g) {
   const bool angular = g.type == BearingType::angular_contact_ball || g.type == BearingType::split_inner_ring_ball;
   if (angular) {
     if (!(g.contact_angle_rad > 0.0 && g.contact_angle_rad < 50.0 * constants::pi / 180.0))
-      throw InputError("bearing.contact_angle", std::to_string(g.contact_angle_rad * 180.0 / constants::pi) +
-                                                    " deg must lie in (0, 50) deg");
+      throw InputError("bearing.contact_angle",
+                       std::to_string(g.contact_angle_rad * 180.0 / constants::pi) + " deg must lie in (0, 50) deg");
   }
   // Interference beyond the groove-centre distance cannot even be represented (the static-load check in the
   // mechanics catches milder, but still non-assemblable, interference).
@@ -148,12 +158,14 @@ void validate(BearingGeometry& g) {
     throw InputError("bearing.radial_clearance", mm(g.radial_clearance_m) + " is an impossible interference");
   if (g.inner_ring_bore_m != 0.0) {
     if (!(g.inner_ring_bore_m > 0.0 && g.inner_ring_bore_m < g.inner_raceway_diameter_m()))
-      throw InputError("bearing.bore_diameter", mm(g.inner_ring_bore_m) + " must be positive and below the inner raceway diameter " +
+      throw InputError("bearing.bore_diameter", mm(g.inner_ring_bore_m) +
+                                                    " must be positive and below the inner raceway diameter " +
                                                     mm(g.inner_raceway_diameter_m()));
   }
   if (g.outer_ring_diameter_m != 0.0) {
     if (!(g.outer_ring_diameter_m > g.outer_raceway_diameter_m()))
-      throw InputError("bearing.outer_diameter", mm(g.outer_ring_diameter_m) + " must exceed the outer raceway diameter " +
+      throw InputError("bearing.outer_diameter", mm(g.outer_ring_diameter_m) +
+                                                     " must exceed the outer raceway diameter " +
                                                      mm(g.outer_raceway_diameter_m()));
   }
   if (!ball && (g.slices < 1 || g.slices > 200))

@@ -6,8 +6,13 @@
 
 namespace rbsim {
 
-enum class BearingType { deep_groove_ball, angular_contact_ball, split_inner_ring_ball, cylindrical_roller,
-                         needle_full_complement };
+enum class BearingType {
+  deep_groove_ball,
+  angular_contact_ball,
+  split_inner_ring_ball,
+  cylindrical_roller,
+  needle_full_complement
+};
 enum class Arrangement { single, back_to_back, face_to_face, tandem };
 enum class PreloadKind { none, rigid_displacement, rigid_force, spring_force };
 enum class CrowningKind { none, circular, logarithmic };
@@ -34,26 +39,26 @@ struct Preload {
 struct BearingGeometry {
   BearingType type = BearingType::deep_groove_ball;
   int element_count = 0;
-  double element_diameter_m = 0.0;      ///< D
-  double pitch_diameter_m = 0.0;        ///< d_m, circle of element centres
-  double element_length_m = 0.0;        ///< rollers: effective contact length
-  double inner_groove_radius_m = 0.0;   ///< balls: r_i = f_i D
-  double outer_groove_radius_m = 0.0;   ///< balls: r_o = f_o D
-  double radial_clearance_m = 0.0;      ///< diametral operating clearance P_d (negative: interference)
-  double contact_angle_rad = 0.0;       ///< nominal (free) contact angle, angular contact and split inner ring
-  double inner_ring_bore_m = 0.0;       ///< 0: not given (no ring-expansion model for the inner ring)
-  double outer_ring_diameter_m = 0.0;   ///< outside diameter of the outer ring; 0: not given
-  int slices = 1;                       ///< rollers: slices per roller
+  double element_diameter_m = 0.0;    ///< D
+  double pitch_diameter_m = 0.0;      ///< d_m, circle of element centres
+  double element_length_m = 0.0;      ///< rollers: effective contact length
+  double inner_groove_radius_m = 0.0; ///< balls: r_i = f_i D
+  double outer_groove_radius_m = 0.0; ///< balls: r_o = f_o D
+  double radial_clearance_m = 0.0;    ///< diametral operating clearance P_d (negative: interference)
+  double contact_angle_rad = 0.0;     ///< nominal (free) contact angle, angular contact and split inner ring
+  double inner_ring_bore_m = 0.0;     ///< 0: not given (no ring-expansion model for the inner ring)
+  double outer_ring_diameter_m = 0.0; ///< outside diameter of the outer ring; 0: not given
+  int slices = 1;                     ///< rollers: slices per roller
   Crowning crowning;
   Arrangement arrangement = Arrangement::single;
-  double row_spacing_m = 0.0;           ///< distance between row centres of a pair
+  double row_spacing_m = 0.0; ///< distance between row centres of a pair
   Preload preload;
   Material ring_material;
   Material element_material;
-  double element_roughness_m = 0.05e-6;       ///< Rq
-  double inner_raceway_roughness_m = 0.1e-6;  ///< Rq
-  double outer_raceway_roughness_m = 0.1e-6;  ///< Rq
-  double circumferential_play_m = 0.0;        ///< full complement: derived sum of the gaps between neighbours
+  double element_roughness_m = 0.05e-6;      ///< Rq
+  double inner_raceway_roughness_m = 0.1e-6; ///< Rq
+  double outer_raceway_roughness_m = 0.1e-6; ///< Rq
+  double circumferential_play_m = 0.0;       ///< full complement: derived sum of the gaps between neighbours
 
   // Derived quantities
   [[nodiscard]] double inner_osculation() const { return inner_groove_radius_m / element_diameter_m; }

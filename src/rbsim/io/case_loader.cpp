@@ -99,7 +99,8 @@ BearingGeometry read_bearing(TableReader& b) {
       if (r.has(k)) TableReader::require_non_negative(r.key_path(k), r.quantity(k, d::length), r.shown(k));
     r.finish();
   }
-  const std::string arrangement = b.choice("arrangement", {"single", "back_to_back", "face_to_face", "tandem"}, "single");
+  const std::string arrangement =
+      b.choice("arrangement", {"single", "back_to_back", "face_to_face", "tandem"}, "single");
   if (arrangement == "back_to_back") g.arrangement = Arrangement::back_to_back;
   if (arrangement == "face_to_face") g.arrangement = Arrangement::face_to_face;
   if (arrangement == "tandem") g.arrangement = Arrangement::tandem;
@@ -146,7 +147,8 @@ Lubricant read_lubricant_section(TableReader& l, double* temperature_K) {
     lub = read_lubricant(l, l.string_or("name", "inline"));
   } else {
     if (!l.has("name"))
-      throw InputError(l.key_path("name"), "required key is missing (name a database lubricant or give its properties)");
+      throw InputError(l.key_path("name"),
+                       "required key is missing (name a database lubricant or give its properties)");
     lub = lubricant_from_database(l.string("name"), l.key_path("name"));
   }
   l.finish();
@@ -178,8 +180,8 @@ QuasiStaticOptions read_options(TableReader& o) {
   q.centrifugal = o.boolean_or("centrifugal", true);
   q.gyroscopic = o.boolean_or("gyroscopic", true);
   q.ring_expansion = o.boolean_or("ring_expansion", true);
-  const std::string lf = o.choice("line_film", {"dowson_higginson", "dowson_toyoda", "dowson_higginson_1961"},
-                                  "dowson_higginson");
+  const std::string lf =
+      o.choice("line_film", {"dowson_higginson", "dowson_toyoda", "dowson_higginson_1961"}, "dowson_higginson");
   q.film.line_formula = lf == "dowson_higginson" ? LineFilmFormula::dowson_higginson
                                                  : (lf == "dowson_toyoda" ? LineFilmFormula::dowson_toyoda
                                                                           : LineFilmFormula::dowson_higginson_1961);
@@ -188,7 +190,8 @@ QuasiStaticOptions read_options(TableReader& o) {
                        : ThermalFilmCorrection::wilson_sheu;
   q.film.inlet_meniscus_ratio = o.number_or("film_inlet_meniscus_ratio", 0.0);
   if (q.film.inlet_meniscus_ratio < 0.0)
-    throw InputError(o.key_path("film_inlet_meniscus_ratio"), o.shown("film_inlet_meniscus_ratio") + " must not be negative");
+    throw InputError(o.key_path("film_inlet_meniscus_ratio"),
+                     o.shown("film_inlet_meniscus_ratio") + " must not be negative");
   o.finish();
   return q;
 }

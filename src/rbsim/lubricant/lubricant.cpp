@@ -125,7 +125,8 @@ Lubricant read_lubricant(TableReader& r, const std::string& name) {
 
 namespace {
 const toml::table& database() {
-  static const toml::table db = toml::parse(std::string_view(embedded::lubricants_toml), std::string_view("data/lubricants.toml"));
+  static const toml::table db =
+      toml::parse(std::string_view(embedded::lubricants_toml), std::string_view("data/lubricants.toml"));
   return db;
 }
 } // namespace

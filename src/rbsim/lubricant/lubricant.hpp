@@ -14,7 +14,7 @@ struct Lubricant {
   // Walther constants: log10(log10(nu_cSt + 0.7)) = walther_a - walther_b * log10(T_K)
   double walther_a = 0.0;
   double walther_b = 0.0;
-  double density_ref_kg_per_m3 = 0.0;   ///< at 15 degC
+  double density_ref_kg_per_m3 = 0.0;    ///< at 15 degC
   double density_slope_kg_per_m3K = 0.0; ///< density falls by this per K
   // ln(alpha) linear in T through (T1, alpha1), (T2, alpha2); equal values give a constant alpha.
   double alpha_T1_K = 313.15, alpha1_per_Pa = 0.0;
@@ -34,7 +34,8 @@ struct Lubricant {
 
 /// Barus: eta(p) = eta0 exp(alpha p).
 double barus_viscosity(double eta0_Pa_s, double alpha_per_Pa, double p_Pa);
-/// Roelands: eta(p) = eta0 exp[(ln eta0 + 9.67)((1 + p/p0)^Z - 1)], p0 = 1.96e8 Pa, Z = alpha/(5.1e-9 (ln eta0 + 9.67)).
+/// Roelands: eta(p) = eta0 exp[(ln eta0 + 9.67)((1 + p/p0)^Z - 1)], p0 = 1.96e8 Pa, Z = alpha/(5.1e-9 (ln eta0
+/// + 9.67)).
 double roelands_viscosity(double eta0_Pa_s, double alpha_per_Pa, double p_Pa);
 
 /// Builds a lubricant from a table of properties (database entry or inline case-file table).

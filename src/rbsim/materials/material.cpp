@@ -24,8 +24,8 @@ Material read_material(TableReader& r, const std::string& name, const Material* 
     return v;
   };
   m.density_kg_per_m3 = optional_positive("density", d::density, base ? base->density_kg_per_m3 : 0.0);
-  m.thermal_conductivity_W_per_mK =
-      optional_positive("thermal_conductivity", d::thermal_conductivity, base ? base->thermal_conductivity_W_per_mK : 0.0);
+  m.thermal_conductivity_W_per_mK = optional_positive("thermal_conductivity", d::thermal_conductivity,
+                                                      base ? base->thermal_conductivity_W_per_mK : 0.0);
   m.specific_heat_J_per_kgK =
       optional_positive("specific_heat", d::specific_heat, base ? base->specific_heat_J_per_kgK : 0.0);
   m.thermal_expansion_per_K =
@@ -38,7 +38,8 @@ Material read_material(TableReader& r, const std::string& name, const Material* 
 
 namespace {
 const toml::table& database() {
-  static const toml::table db = toml::parse(std::string_view(embedded::materials_toml), std::string_view("data/materials.toml"));
+  static const toml::table db =
+      toml::parse(std::string_view(embedded::materials_toml), std::string_view("data/materials.toml"));
   return db;
 }
 } // namespace

@@ -60,7 +60,8 @@ std::vector<double> stiffness_table(double D, double dm, double Ry, double Ep, d
 }
 
 double table_stiffness(const std::vector<double>& t, double cos_alpha) {
-  const double s = (std::clamp(cos_alpha, table_cos_min, 1.0) - table_cos_min) / (1.0 - table_cos_min) * table_intervals;
+  const double s =
+      (std::clamp(cos_alpha, table_cos_min, 1.0) - table_cos_min) / (1.0 - table_cos_min) * table_intervals;
   const int i = std::min(static_cast<int>(s), table_intervals - 1);
   const double w = s - i;
   return t[i] * (1.0 - w) + t[i + 1] * w;
@@ -127,10 +128,18 @@ public:
     // Rows of a pair (O: pressure-cone apexes outside the pair).
     const double half = 0.5 * g.row_spacing_m;
     switch (g.arrangement) {
-    case Arrangement::single: rows_ = {Row{0.0, 1.0}}; break;
-    case Arrangement::back_to_back: rows_ = {Row{-half, 1.0}, Row{half, -1.0}}; break;
-    case Arrangement::face_to_face: rows_ = {Row{-half, -1.0}, Row{half, 1.0}}; break;
-    case Arrangement::tandem: rows_ = {Row{-half, 1.0}, Row{half, 1.0}}; break;
+    case Arrangement::single:
+      rows_ = {Row{0.0, 1.0}};
+      break;
+    case Arrangement::back_to_back:
+      rows_ = {Row{-half, 1.0}, Row{half, -1.0}};
+      break;
+    case Arrangement::face_to_face:
+      rows_ = {Row{-half, -1.0}, Row{half, 1.0}};
+      break;
+    case Arrangement::tandem:
+      rows_ = {Row{-half, 1.0}, Row{half, 1.0}};
+      break;
     }
     const int Z = g.element_count;
     for (std::size_t r = 0; r < rows_.size(); ++r)
@@ -147,8 +156,8 @@ public:
       inner_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.inner_speed_rad_s,
                                                       0.5 * g.inner_raceway_diameter_m(), 0.5 * g.inner_ring_bore_m);
     if (o.ring_expansion && g.outer_ring_diameter_m > 0.0)
-      outer_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.outer_speed_rad_s,
-                                                      0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
+      outer_expansion_ = centrifugal_ring_expansion_m(
+          g.ring_material, op.outer_speed_rad_s, 0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
     spinning_ = op.inner_speed_rad_s != 0.0 || op.outer_speed_rad_s != 0.0;
   }
 
@@ -223,7 +232,8 @@ public:
     bool any = false;
     for (int k = 0; k < inner_count_; ++k) {
       const double X = point[k][0], Y = point[k][1], Zc = point[k][2];
-      T[k] << row.sign, 0, 0, row.sign * Zc, -row.sign * Y, (rows_.size() == 2 ? 0.5 : 0.0), 0, cp, sp, -X * sp, X * cp, 0;
+      T[k] << row.sign, 0, 0, row.sign * Zc, -row.sign * Y, (rows_.size() == 2 ? 0.5 : 0.0), 0, cp, sp, -X * sp, X * cp,
+          0;
       if (s.inner[k].Q <= 0.0) continue;
       any = true;
       const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jk(&s.inner[k].J[0][0]);
@@ -290,7 +300,8 @@ private:
     }
     // Gyroscopic moment carried by friction perpendicular to the normal (t = (-n_eta, n_xi) gives +D/2 f about t):
     // outer control lambda_o = 2, inner control lambda_i = 2, none: 1 and 1 (Harris).
-    const double lambda_o = o_.race_control == RaceControl::outer ? 2.0 : (o_.race_control == RaceControl::inner ? 0.0 : 1.0);
+    const double lambda_o =
+        o_.race_control == RaceControl::outer ? 2.0 : (o_.race_control == RaceControl::inner ? 0.0 : 1.0);
     const double lambda_i = 2.0 - lambda_o;
     const double D = g_.element_diameter_m;
     for (int k = 0; k < inner_count_; ++k) s.inner[k].friction = 0.0;
@@ -471,7 +482,8 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
   const GrooveCentre& co = m.outer_centre();
   if (Fr > 0.0) {
     const double Q = 5.0 * Fr / (Z * std::max(std::cos(alpha0), 0.3));
-    const double dr = std::max(0.0, 0.5 * g.radial_clearance_m) + series_approach(ci, co, Q) / std::max(std::cos(alpha0), 0.3);
+    const double dr =
+        std::max(0.0, 0.5 * g.radial_clearance_m) + series_approach(ci, co, Q) / std::max(std::cos(alpha0), 0.3);
     x[1] = applied[1] / Fr * dr;
     x[2] = applied[2] / Fr * dr;
   }
@@ -506,8 +518,10 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     const double zero[5] = {0, 0, 0, 0, 0};
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);
     const double a = std::max(g.contact_angle_rad, 10.0 * constants::pi / 180.0);
-    x0[5] = 2.0 * series_approach(rest_model.inner_centre(0), rest_model.outer_centre(),
-                                  g.preload.force_N / (g.element_count * std::sin(a))) / std::sin(a);
+    x0[5] = 2.0 *
+            series_approach(rest_model.inner_centre(0), rest_model.outer_centre(),
+                            g.preload.force_N / (g.element_count * std::sin(a))) /
+            std::sin(a);
     const SolveOutcome rest_solution = solve_equilibrium(rest_model, spring, zero, g.preload.force_N, o, x0);
     model.set_preload_offset(rest_solution.x[5]);
   } else if (g.preload.kind == PreloadKind::rigid_displacement) {
@@ -516,8 +530,10 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
   Eigen::VectorXd x0 = initial_guess(model, g, applied);
   if (model.unknowns() == 6) {
     const double a = std::max(g.contact_angle_rad, 10.0 * constants::pi / 180.0);
-    x0[5] = 2.0 * series_approach(model.inner_centre(0), model.outer_centre(),
-                                  g.preload.force_N / (g.element_count * std::sin(a))) / std::sin(a);
+    x0[5] = 2.0 *
+            series_approach(model.inner_centre(0), model.outer_centre(),
+                            g.preload.force_N / (g.element_count * std::sin(a))) /
+            std::sin(a);
   }
   const SolveOutcome sol = solve_equilibrium(model, g, applied, g.preload.force_N, o, x0);
   const Eigen::VectorXd& x = sol.x;
@@ -566,7 +582,8 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
       const double angle = std::atan2(inner ? -c.n_xi : c.n_xi, std::abs(c.n_eta));
       const double gamma = D * std::cos(angle) / g.pitch_diameter_m;
       const double Rx = 0.5 * D * (inner ? 1.0 - gamma : 1.0 + gamma);
-      ContactReport r = report_point_contact(c.Q, angle, Rx, inner ? Ry_i : Ry_o, Ep, u, g.element_roughness_m, rq, ls, o);
+      ContactReport r =
+          report_point_contact(c.Q, angle, Rx, inner ? Ry_i : Ry_o, Ep, u, g.element_roughness_m, rq, ls, o);
       r.approach_m = std::max(c.delta, 0.0);
       r.spin_to_roll = spin_roll;
       return r;
@@ -577,10 +594,12 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     if (model.inner_count() == 2)
       e.inner_second = report(s.inner[1 - main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
                               g.inner_raceway_roughness_m);
-    e.outer = report(s.outer, false, s.kin.entrainment_outer_m_s, s.kin.spin_to_roll_outer, g.outer_raceway_roughness_m);
+    e.outer =
+        report(s.outer, false, s.kin.entrainment_outer_m_s, s.kin.spin_to_roll_outer, g.outer_raceway_roughness_m);
     res.max_inner_load_N = std::max({res.max_inner_load_N, e.inner.load_N, e.inner_second.load_N});
     res.max_outer_load_N = std::max(res.max_outer_load_N, e.outer.load_N);
-    res.max_inner_pressure_Pa = std::max({res.max_inner_pressure_Pa, e.inner.max_pressure_Pa, e.inner_second.max_pressure_Pa});
+    res.max_inner_pressure_Pa =
+        std::max({res.max_inner_pressure_Pa, e.inner.max_pressure_Pa, e.inner_second.max_pressure_Pa});
     res.max_outer_pressure_Pa = std::max(res.max_outer_pressure_Pa, e.outer.max_pressure_Pa);
     if (e.inner.loaded) {
       double d = std::remainder(e.azimuth_rad - op.radial_load_angle_rad, 2.0 * constants::pi);

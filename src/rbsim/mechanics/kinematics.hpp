@@ -33,9 +33,9 @@ BallKinematics ball_kinematics(double inner_speed_rad_s, double outer_speed_rad_
                                double ball_inertia_kg_m2);
 
 struct RollerKinematics {
-  double cage_speed_rad_s = 0.0;     ///< omega_c = ((1-gamma) omega_i + (1+gamma) omega_o)/2
-  double roller_speed_rad_s = 0.0;   ///< about its own axis, in the cage frame
-  double entrainment_m_s = 0.0;      ///< equal at both raceways in pure rolling
+  double cage_speed_rad_s = 0.0;   ///< omega_c = ((1-gamma) omega_i + (1+gamma) omega_o)/2
+  double roller_speed_rad_s = 0.0; ///< about its own axis, in the cage frame
+  double entrainment_m_s = 0.0;    ///< equal at both raceways in pure rolling
 };
 
 RollerKinematics roller_kinematics(double inner_speed_rad_s, double outer_speed_rad_s, double roller_diameter_m,

@@ -55,8 +55,8 @@ void check_assembly(const BearingGeometry& g, const QuasiStaticOptions& o) {
 QuasiStaticResult solve_quasi_static(const BearingGeometry& g, const Lubricant& lub, const OperatingPoint& op,
                                      const QuasiStaticOptions& options) {
   check_assembly(g, options);
-  if (g.type == BearingType::angular_contact_ball && g.arrangement == Arrangement::single &&
-      !(op.axial_load_N > 0.0) && (op.radial_load_N != 0.0 || op.tilt_moment_Nm != 0.0))
+  if (g.type == BearingType::angular_contact_ball && g.arrangement == Arrangement::single && !(op.axial_load_N > 0.0) &&
+      (op.radial_load_N != 0.0 || op.tilt_moment_Nm != 0.0))
     throw InputError("operating.axial_load",
                      "a single angular-contact ball bearing needs a positive axial load (along its contact direction) "
                      "to carry radial load or moment");

@@ -19,7 +19,7 @@ struct OperatingPoint {
   double radial_load_N = 0.0;
   double radial_load_angle_rad = 0.0; ///< direction of the radial load, from the first element's azimuth
   double axial_load_N = 0.0;
-  double tilt_moment_Nm = 0.0;        ///< about the axis normal to the radial load direction
+  double tilt_moment_Nm = 0.0; ///< about the axis normal to the radial load direction
   double lubricant_temperature_K = 313.15;
 };
 

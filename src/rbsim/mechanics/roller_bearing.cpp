@@ -1,8 +1,8 @@
 #include "rbsim/mechanics/roller_bearing.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "rbsim/contact/hertz_line.hpp"
@@ -46,8 +46,8 @@ public:
       inner_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.inner_speed_rad_s,
                                                       0.5 * g.inner_raceway_diameter_m(), 0.5 * g.inner_ring_bore_m);
     if (o.ring_expansion && g.outer_ring_diameter_m > 0.0)
-      outer_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.outer_speed_rad_s,
-                                                      0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
+      outer_expansion_ = centrifugal_ring_expansion_m(
+          g.ring_material, op.outer_speed_rad_s, 0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
     // Clearance shared by the two contacts of a roller; the ring expansions close (inner) or open (outer) it.
     gap_ = 0.25 * g.radial_clearance_m;
   }
@@ -144,7 +144,10 @@ public:
     double step = std::max(1e-8, 1e-5 * g_.element_diameter_m);
     double h = roller_residual(v, qi, qo, slope);
     for (int it = 0; it < 200 && std::abs(h) > tol; ++it) {
-      if (h < 0.0) lo = v; else hi = v;
+      if (h < 0.0)
+        lo = v;
+      else
+        hi = v;
       double next = *slope > 0.0 ? v - h / *slope : std::numeric_limits<double>::quiet_NaN();
       if (!(next > lo && next < hi)) {
         if (std::isfinite(lo) && std::isfinite(hi)) {
