@@ -47,6 +47,7 @@ add_library(rbsim
   src/rbsim/core/units.cpp
   src/rbsim/core/table_reader.cpp
   src/rbsim/core/newton.cpp
+  src/rbsim/core/database.cpp
   src/rbsim/materials/material.cpp
   src/rbsim/lubricant/lubricant.cpp
   src/rbsim/geometry/bearing_geometry.cpp

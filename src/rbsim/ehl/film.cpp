@@ -25,6 +25,16 @@ double starvation_factor(const FilmInputs& in, const FilmOptions& o, double H_ce
   if (m <= 1.0) return 0.0;
   return std::pow((m - 1.0) / (m_critical - 1.0), 0.29);
 }
+/// Dimensional central and minimum film from H_c, H_min with the thermal and starvation factors applied.
+FilmResult corrected_film(const FilmInputs& in, const FilmOptions& o, double Hc, double Hm) {
+  FilmResult r;
+  r.thermal_factor = thermal_factor(in, o);
+  r.starvation_factor = starvation_factor(in, o, Hc);
+  const double f = r.thermal_factor * r.starvation_factor;
+  r.central_m = Hc * in.Rx_m * f;
+  r.minimum_m = Hm * in.Rx_m * f;
+  return r;
+}
 } // namespace
 
 FilmResult point_contact_film(const FilmInputs& in, const FilmOptions& o) {
@@ -37,12 +47,7 @@ FilmResult point_contact_film(const FilmInputs& in, const FilmOptions& o) {
   const double Hc =
       2.69 * std::pow(U, 0.67) * std::pow(G, 0.53) * std::pow(W, -0.067) * (1.0 - 0.61 * std::exp(-0.73 * k));
   const double Hm = 3.63 * std::pow(U, 0.68) * std::pow(G, 0.49) * std::pow(W, -0.073) * (1.0 - std::exp(-0.68 * k));
-  r.thermal_factor = thermal_factor(in, o);
-  r.starvation_factor = starvation_factor(in, o, Hc);
-  const double f = r.thermal_factor * r.starvation_factor;
-  r.central_m = Hc * in.Rx_m * f;
-  r.minimum_m = Hm * in.Rx_m * f;
-  return r;
+  return corrected_film(in, o, Hc, Hm);
 }
 
 FilmResult line_contact_film(const FilmInputs& in, const FilmOptions& o) {
@@ -69,12 +74,7 @@ FilmResult line_contact_film(const FilmInputs& in, const FilmOptions& o) {
     Hc = 4.0 / 3.0 * Hm;
     break;
   }
-  r.thermal_factor = thermal_factor(in, o);
-  r.starvation_factor = starvation_factor(in, o, Hc);
-  const double f = r.thermal_factor * r.starvation_factor;
-  r.central_m = Hc * in.Rx_m * f;
-  r.minimum_m = Hm * in.Rx_m * f;
-  return r;
+  return corrected_film(in, o, Hc, Hm);
 }
 
 double film_parameter(double h, double r1, double r2) {

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "rbsim/core/constants.hpp"
+#include "rbsim/core/database.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 
@@ -131,20 +132,10 @@ const toml::table& database() {
 }
 } // namespace
 
-std::vector<std::string> lubricant_names() {
-  std::vector<std::string> names;
-  for (const auto& [k, v] : database()) names.emplace_back(k.str());
-  return names;
-}
+std::vector<std::string> lubricant_names() { return database_names(database()); }
 
 Lubricant lubricant_from_database(const std::string& name, const std::string& key) {
-  const toml::table* entry = database()[name].as_table();
-  if (entry == nullptr) {
-    const std::string guess = closest_match(name, lubricant_names());
-    throw InputError(key, "\"" + name + "\" is not in the lubricant database" +
-                              (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
-  }
-  TableReader r(*entry, "data/lubricants.toml:" + name);
+  TableReader r(database_entry(database(), name, key, "lubricant"), "data/lubricants.toml:" + name);
   Lubricant lub = read_lubricant(r, name);
   r.finish();
   return lub;

@@ -1,5 +1,6 @@
 #include "rbsim/materials/material.hpp"
 
+#include "rbsim/core/database.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 
@@ -44,20 +45,10 @@ const toml::table& database() {
 }
 } // namespace
 
-std::vector<std::string> material_names() {
-  std::vector<std::string> names;
-  for (const auto& [k, v] : database()) names.emplace_back(k.str());
-  return names;
-}
+std::vector<std::string> material_names() { return database_names(database()); }
 
 Material material_from_database(const std::string& name, const std::string& key) {
-  const toml::table* entry = database()[name].as_table();
-  if (entry == nullptr) {
-    const std::string guess = closest_match(name, material_names());
-    throw InputError(key, "\"" + name + "\" is not in the material database" +
-                              (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
-  }
-  TableReader r(*entry, "data/materials.toml:" + name);
+  TableReader r(database_entry(database(), name, key, "material"), "data/materials.toml:" + name);
   return read_material(r, name);
 }
 

@@ -152,12 +152,9 @@ public:
     mass_ = g.element_mass_kg();
     inertia_ = g.element_inertia_kg_m2();
     // Rotating ring expansion (P2 extended model).
-    if (o.ring_expansion && g.inner_ring_bore_m > 0.0)
-      inner_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.inner_speed_rad_s,
-                                                      0.5 * g.inner_raceway_diameter_m(), 0.5 * g.inner_ring_bore_m);
-    if (o.ring_expansion && g.outer_ring_diameter_m > 0.0)
-      outer_expansion_ = centrifugal_ring_expansion_m(
-          g.ring_material, op.outer_speed_rad_s, 0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
+    const RingExpansions expansion = ring_expansions(g, op.inner_speed_rad_s, op.outer_speed_rad_s, o.ring_expansion);
+    inner_expansion_ = expansion.inner_m;
+    outer_expansion_ = expansion.outer_m;
     spinning_ = op.inner_speed_rad_s != 0.0 || op.outer_speed_rad_s != 0.0;
   }
 
@@ -413,6 +410,13 @@ std::string state_text(const Eigen::VectorXd& x) {
   return os.str();
 }
 
+/// Start value of the pair's preload offset: each row carrying `force` at max(alpha0, 10 deg).
+double preload_offset_estimate(const BallBearingModel& m, const BearingGeometry& g, double force) {
+  const double a = std::max(g.contact_angle_rad, 10.0 * constants::pi / 180.0);
+  return 2.0 * series_approach(m.inner_centre(0), m.outer_centre(), force / (g.element_count * std::sin(a))) /
+         std::sin(a);
+}
+
 struct SolveOutcome {
   numerics::NewtonReport report;
   Eigen::VectorXd x;
@@ -517,24 +521,14 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     BallBearingModel rest_model(spring, rest, rest_options);
     const double zero[5] = {0, 0, 0, 0, 0};
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);
-    const double a = std::max(g.contact_angle_rad, 10.0 * constants::pi / 180.0);
-    x0[5] = 2.0 *
-            series_approach(rest_model.inner_centre(0), rest_model.outer_centre(),
-                            g.preload.force_N / (g.element_count * std::sin(a))) /
-            std::sin(a);
+    x0[5] = preload_offset_estimate(rest_model, g, g.preload.force_N);
     const SolveOutcome rest_solution = solve_equilibrium(rest_model, spring, zero, g.preload.force_N, o, x0);
     model.set_preload_offset(rest_solution.x[5]);
   } else if (g.preload.kind == PreloadKind::rigid_displacement) {
     model.set_preload_offset(g.preload.displacement_m);
   }
   Eigen::VectorXd x0 = initial_guess(model, g, applied);
-  if (model.unknowns() == 6) {
-    const double a = std::max(g.contact_angle_rad, 10.0 * constants::pi / 180.0);
-    x0[5] = 2.0 *
-            series_approach(model.inner_centre(0), model.outer_centre(),
-                            g.preload.force_N / (g.element_count * std::sin(a))) /
-            std::sin(a);
-  }
+  if (model.unknowns() == 6) { x0[5] = preload_offset_estimate(model, g, g.preload.force_N); }
   const SolveOutcome sol = solve_equilibrium(model, g, applied, g.preload.force_N, o, x0);
   const Eigen::VectorXd& x = sol.x;
   double reaction[6];

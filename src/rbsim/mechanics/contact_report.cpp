@@ -29,6 +29,15 @@ FilmInputs film_inputs(const LubricationState& lub, double Ep, double Rx, double
   in.temperature_viscosity_per_K = lub.temperature_viscosity_per_K;
   return in;
 }
+/// Film, Lambda, film stiffness (h ~ Q^-exponent) and film conductance into the report.
+void store_film(const FilmResult& f, double load, double load_exponent, double rq1, double rq2,
+                const LubricationState& lub, ContactReport& c) {
+  c.film_central_m = f.central_m;
+  c.film_min_m = f.minimum_m;
+  c.lambda = film_parameter(f.minimum_m, rq1, rq2);
+  c.film_stiffness_N_per_m = film_stiffness_N_per_m(load, f.central_m, load_exponent);
+  c.film_conductance_W_per_m2K = film_conductance_W_per_m2K(lub.thermal_conductivity_W_per_mK, f.central_m);
+}
 } // namespace
 
 ContactReport report_point_contact(double Q, double angle, double Rx, double Ry, double Ep, double u, double rq1,
@@ -48,12 +57,7 @@ ContactReport report_point_contact(double Q, double angle, double Rx, double Ry,
   FilmInputs in = film_inputs(lub, Ep, Rx, Q, u);
   in.ellipticity = hc.ellipticity;
   in.half_width_m = h.semi_minor_m;
-  const FilmResult f = point_contact_film(in, o.film);
-  c.film_central_m = f.central_m;
-  c.film_min_m = f.minimum_m;
-  c.lambda = film_parameter(f.minimum_m, rq1, rq2);
-  c.film_stiffness_N_per_m = film_stiffness_N_per_m(Q, f.central_m, 0.067);
-  c.film_conductance_W_per_m2K = film_conductance_W_per_m2K(lub.thermal_conductivity_W_per_mK, f.central_m);
+  store_film(point_contact_film(in, o.film), Q, 0.067, rq1, rq2, lub, c);
   return c;
 }
 
@@ -80,12 +84,7 @@ ContactReport report_line_contact(const double* q, int n, double ls, double Rx, 
   FilmInputs in = film_inputs(lub, Ep, Rx, total, u);
   in.length_m = loaded * ls;
   in.half_width_m = h.half_width_m;
-  const FilmResult f = line_contact_film(in, o.film);
-  c.film_central_m = f.central_m;
-  c.film_min_m = f.minimum_m;
-  c.lambda = film_parameter(f.minimum_m, rq1, rq2);
-  c.film_stiffness_N_per_m = film_stiffness_N_per_m(total, f.central_m, 0.13);
-  c.film_conductance_W_per_m2K = film_conductance_W_per_m2K(lub.thermal_conductivity_W_per_mK, f.central_m);
+  store_film(line_contact_film(in, o.film), total, 0.13, rq1, rq2, lub, c);
   return c;
 }
 

@@ -42,12 +42,10 @@ public:
     kin_ = roller_kinematics(op.inner_speed_rad_s, op.outer_speed_rad_s, g.element_diameter_m, g.pitch_diameter_m);
     if (o.centrifugal)
       centrifugal_ = g.element_mass_kg() * kin_.cage_speed_rad_s * kin_.cage_speed_rad_s * 0.5 * g.pitch_diameter_m;
-    if (o.ring_expansion && g.inner_ring_bore_m > 0.0)
-      inner_expansion_ = centrifugal_ring_expansion_m(g.ring_material, op.inner_speed_rad_s,
-                                                      0.5 * g.inner_raceway_diameter_m(), 0.5 * g.inner_ring_bore_m);
-    if (o.ring_expansion && g.outer_ring_diameter_m > 0.0)
-      outer_expansion_ = centrifugal_ring_expansion_m(
-          g.ring_material, op.outer_speed_rad_s, 0.5 * g.outer_raceway_diameter_m(), 0.5 * g.outer_ring_diameter_m);
+    // Rotating ring expansion (P2 extended model).
+    const RingExpansions expansion = ring_expansions(g, op.inner_speed_rad_s, op.outer_speed_rad_s, o.ring_expansion);
+    inner_expansion_ = expansion.inner_m;
+    outer_expansion_ = expansion.outer_m;
     // Clearance shared by the two contacts of a roller; the ring expansions close (inner) or open (outer) it.
     gap_ = 0.25 * g.radial_clearance_m;
   }
