@@ -77,6 +77,12 @@ target_link_libraries(rbsim_cli PRIVATE rbsim CLI11::CLI11 fmt::fmt rbsim_warnin
 install(TARGETS rbsim rbsim_cli rbsim_warnings EXPORT rbsimTargets RUNTIME DESTINATION bin ARCHIVE DESTINATION lib)
 install(DIRECTORY src/rbsim DESTINATION include FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT rbsimTargets NAMESPACE rbsim:: DESTINATION lib/cmake/rbsim)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/rbsimConfig.cmake.in ${CMAKE_BINARY_DIR}/rbsimConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/rbsim)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/rbsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/rbsimConfig.cmake ${CMAKE_BINARY_DIR}/rbsimConfigVersion.cmake
+        DESTINATION lib/cmake/rbsim)
 
 if(RBSIM_BUILD_TESTS)
   enable_testing()

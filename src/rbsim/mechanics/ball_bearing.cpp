@@ -491,9 +491,11 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
     x[1] = applied[1] / Fr * dr;
     x[2] = applied[2] / Fr * dr;
   }
-  if (applied[0] != 0.0 && g.arrangement == Arrangement::single) {
+  // Without preload an axial load must be carried from the first step; a preloaded pair starts centred.
+  if (applied[0] != 0.0 && g.preload.kind == PreloadKind::none) {
     const double a = std::max(alpha0, 15.0 * constants::pi / 180.0);
-    const double Q = std::abs(applied[0]) / (Z * std::sin(a));
+    const double share = g.arrangement == Arrangement::tandem ? 0.5 : 1.0;
+    const double Q = share * std::abs(applied[0]) / (Z * std::sin(a));
     double dx = series_approach(ci, co, Q) / std::sin(a);
     if (g.type == BearingType::deep_groove_ball) dx += 0.5 * g.axial_play_m();
     x[0] = applied[0] / std::abs(applied[0]) * dx;
