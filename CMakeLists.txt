@@ -26,7 +26,8 @@ target_compile_options(rbsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                                                 $<$<BOOL:${RBSIM_WARNINGS_AS_ERRORS}>:-Werror>)
 
 # Databases in data/ are compiled in.
-set(RBSIM_DATA_FILES ${CMAKE_SOURCE_DIR}/data/materials.toml ${CMAKE_SOURCE_DIR}/data/lubricants.toml)
+set(RBSIM_DATA_FILES ${CMAKE_SOURCE_DIR}/data/materials.toml ${CMAKE_SOURCE_DIR}/data/lubricants.toml
+                     ${CMAKE_SOURCE_DIR}/data/palmgren.toml ${CMAKE_SOURCE_DIR}/data/skf_friction.toml)
 set(RBSIM_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_data.cpp)
 add_custom_command(
   OUTPUT ${RBSIM_EMBEDDED}
@@ -59,15 +60,25 @@ add_library(rbsim
   src/rbsim/mechanics/ball_bearing.cpp
   src/rbsim/mechanics/roller_bearing.cpp
   src/rbsim/mechanics/quasi_static.cpp
+  src/rbsim/traction/traction.cpp
+  src/rbsim/traction/dowson.cpp
+  src/rbsim/losses/loss_report.cpp
+  src/rbsim/losses/loss_context.cpp
+  src/rbsim/losses/static_capacity.cpp
+  src/rbsim/losses/whole_bearing.cpp
+  src/rbsim/losses/local_models.cpp
+  src/rbsim/losses/losses.cpp
   src/rbsim/io/case_loader.cpp
   src/rbsim/io/result_writer.cpp
   src/rbsim/app/pipeline.cpp
+  src/rbsim/app/sweep.cpp
   ${RBSIM_EMBEDDED}
   ${RBSIM_EMBEDDED_EXAMPLES})
 add_library(rbsim::rbsim ALIAS rbsim)
 target_include_directories(rbsim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
 target_compile_features(rbsim PUBLIC cxx_std_20)
-target_link_libraries(rbsim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PRIVATE fmt::fmt
+find_package(Threads REQUIRED)
+target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PRIVATE fmt::fmt
                                    rbsim_warnings)
 
 add_executable(rbsim_cli apps/rbsim/main.cpp)

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "rbsim/app/pipeline.hpp"
+#include "rbsim/app/sweep.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
@@ -32,6 +33,33 @@ int check_command(const std::string& case_path) {
   const rbsim::Case c = rbsim::load_case_file(case_path);
   std::cout << "case '" << c.name << "' is valid (" << rbsim::to_string(c.bearing.type) << ", "
             << c.bearing.element_count << " elements)\n";
+  return 0;
+}
+
+int compare_losses_command(const std::string& case_path) {
+  const rbsim::Case c = rbsim::load_case_file(case_path);
+  const std::vector<rbsim::LossReport> reports = rbsim::compare_losses(c);
+  std::cout << "rbsim: case '" << c.name << "', every applicable loss model on its operating point\n"
+            << rbsim::losses_table(reports);
+  return 0;
+}
+
+int sweep_command(const std::string& case_path, const std::vector<std::string>& vary, const std::string& out_dir,
+                  unsigned threads) {
+  const toml::table base = rbsim::parse_case_file(case_path);
+  const rbsim::Case c = rbsim::load_case_table(base); // the base case must be valid itself
+  std::vector<rbsim::SweepAxis> axes;
+  for (const std::string& v : vary) axes.push_back(rbsim::parse_sweep_axis(v, base));
+  const auto points = rbsim::run_sweep(base, axes, threads);
+  const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw rbsim::InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
+  rbsim::write_file_atomically(dir / "sweep.csv", rbsim::sweep_csv(axes, points));
+  std::size_t failed = 0;
+  for (const auto& p : points) failed += p.ok ? 0 : 1;
+  std::cout << "rbsim: sweep of '" << c.name << "': " << points.size() << " points, " << failed << " failed; written to "
+            << (dir / "sweep.csv").string() << "\n";
   return 0;
 }
 
@@ -62,6 +90,15 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", quiet, "no console table");
   CLI::App* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_path, "case file (TOML)")->required();
+  CLI::App* compare = app.add_subcommand("compare-losses", "every applicable loss model, side by side");
+  compare->add_option("case", case_path, "case file (TOML)")->required();
+  std::vector<std::string> vary;
+  unsigned threads = 0;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a grid of cases in parallel and write sweep.csv");
+  sweep->add_option("case", case_path, "case file (TOML)")->required();
+  sweep->add_option("--vary", vary, "KEY=START:STOP:COUNT[ UNIT], repeatable (grid)")->required();
+  sweep->add_option("--out", out_dir, "output directory (default results/<case name>/)");
+  sweep->add_option("--threads", threads, "worker threads (default: all cores)");
   CLI::App* example = app.add_subcommand("example", "print a shipped example case (no name: list them)");
   example->add_option("name", example_name, "example name");
   try {
@@ -73,6 +110,8 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return run_command(case_path, out_dir, quiet);
     if (check->parsed()) return check_command(case_path);
+    if (compare->parsed()) return compare_losses_command(case_path);
+    if (sweep->parsed()) return sweep_command(case_path, vary, out_dir, threads);
     if (example->parsed()) return example_command(example_name);
   } catch (const rbsim::InputError& e) {
     std::cerr << "rbsim: input error: " << e.what() << "\n";

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "rbsim/geometry/bearing_geometry.hpp"
+#include "rbsim/losses/loss_options.hpp"
 #include "rbsim/lubricant/lubricant.hpp"
 #include "rbsim/mechanics/quasi_static.hpp"
 
@@ -17,6 +18,7 @@ struct Case {
   Lubricant lubricant;
   OperatingPoint operating;
   QuasiStaticOptions options;
+  LossOptions losses;
 };
 
 /// Analyses this version can run.

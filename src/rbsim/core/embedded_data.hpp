@@ -4,6 +4,8 @@
 namespace rbsim::embedded {
 extern const char* const materials_toml;
 extern const char* const lubricants_toml;
+extern const char* const palmgren_toml;
+extern const char* const skf_friction_toml;
 
 struct ExampleFile {
   const char* name;

@@ -8,6 +8,7 @@
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/table_reader.hpp"
+#include "rbsim/traction/traction.hpp"
 
 namespace rbsim {
 
@@ -196,6 +197,97 @@ QuasiStaticOptions read_options(TableReader& o) {
   return q;
 }
 
+std::shared_ptr<const TractionModel> read_traction(TableReader& t) {
+  const std::string model = t.choice("model", {"eyring", "constant", "gupta_p0_printed", "mixed"}, "eyring");
+  const auto fluid_model = [&](const std::string& kind) -> std::unique_ptr<TractionModel> {
+    if (kind == "constant") {
+      const double mu = t.number_or("coefficient", 0.05);
+      if (!(mu >= 0.0 && mu < 1.0)) throw InputError(t.key_path("coefficient"), t.shown("coefficient") + " must lie in [0, 1)");
+      return std::make_unique<ConstantTraction>(mu);
+    }
+    if (kind == "gupta_p0_printed") {
+      if (!t.boolean_or("accept_unphysical", false))
+        throw InputError(t.key_path("accept_unphysical"),
+                         "gupta_p0_printed uses P0's printed coefficients, which are not physical "
+                         "(docs/theory/traction.md); set accept_unphysical = true to use them anyway");
+      return std::make_unique<GuptaPrintedTraction>();
+    }
+    const double tau0 = t.quantity_or("eyring_stress", units::dim::pressure, 5e6);
+    TableReader::require_positive(t.key_path("eyring_stress"), tau0, t.shown("eyring_stress"));
+    const double limit = t.number_or("limiting_shear_coefficient", 0.08);
+    if (!(limit > 0.0 && limit < 1.0))
+      throw InputError(t.key_path("limiting_shear_coefficient"), t.shown("limiting_shear_coefficient") + " must lie in (0, 1)");
+    return std::make_unique<EyringLimitingShearTraction>(tau0, limit);
+  };
+  std::shared_ptr<const TractionModel> out;
+  if (model == "mixed") {
+    const std::string fluid = t.choice("fluid", {"eyring", "constant"}, "eyring");
+    const double mu_a = t.number_or("boundary_coefficient", 0.1);
+    if (!(mu_a >= 0.0 && mu_a < 1.0))
+      throw InputError(t.key_path("boundary_coefficient"), t.shown("boundary_coefficient") + " must lie in [0, 1)");
+    out = std::make_shared<MixedLubricationTraction>(fluid_model(fluid), mu_a);
+  } else {
+    out = fluid_model(model);
+  }
+  t.finish();
+  return out;
+}
+
+LossOptions read_losses(TableReader& l) {
+  LossOptions o;
+  if (l.has("models")) {
+    o.models = l.string_list("models");
+    for (const std::string& m : o.models) {
+      const auto& known = known_loss_models();
+      if (std::find(known.begin(), known.end(), m) == known.end()) {
+        const std::string guess = closest_match(m, known);
+        throw InputError(l.key_path("models"), "\"" + m + "\" is not a loss model" +
+                                                   (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+      }
+    }
+  }
+  const std::string lub = l.choice("lubrication", {"grease", "oil_mist", "oil_air", "oil_jet", "oil_bath"}, "oil_bath");
+  o.lubrication = lub == "grease" ? LubricationMethod::grease
+                  : lub == "oil_mist" ? LubricationMethod::oil_mist
+                  : lub == "oil_air" ? LubricationMethod::oil_air
+                  : lub == "oil_jet" ? LubricationMethod::oil_jet
+                                     : LubricationMethod::oil_bath;
+  const auto positive_number = [&](const char* key, double fallback) {
+    const double v = l.number_or(key, fallback);
+    if (l.has(key) && !(v > 0.0)) throw InputError(l.key_path(key), l.shown(key) + " must be positive");
+    return v;
+  };
+  o.palmgren_f0 = positive_number("palmgren_f0", 0.0);
+  o.palmgren_f1 = positive_number("palmgren_f1", 0.0);
+  o.static_load_rating_N = l.quantity_or("static_load_rating", d::force, 0.0);
+  if (l.has("static_load_rating"))
+    TableReader::require_positive(l.key_path("static_load_rating"), o.static_load_rating_N, l.shown("static_load_rating"));
+  if (l.has("skf_series")) o.skf_series = l.string("skf_series");
+  o.skf_drag_VM = l.number_or("skf_drag_VM", 0.0);
+  if (o.skf_drag_VM < 0.0) throw InputError(l.key_path("skf_drag_VM"), l.shown("skf_drag_VM") + " must not be negative");
+  o.skf_mu_ehl = positive_number("skf_mu_ehl", 0.05);
+  o.seal_torque_Nm = l.quantity_or("seal_torque", d::moment, 0.0);
+  TableReader::require_non_negative(l.key_path("seal_torque"), o.seal_torque_Nm, l.shown("seal_torque"));
+  o.rolling_friction_length_m = l.quantity_or("rolling_friction_length", d::length, o.rolling_friction_length_m);
+  TableReader::require_non_negative(l.key_path("rolling_friction_length"), o.rolling_friction_length_m,
+                                    l.shown("rolling_friction_length"));
+  o.spin_friction_coefficient = l.number_or("spin_friction_coefficient", o.spin_friction_coefficient);
+  if (!(o.spin_friction_coefficient >= 0.0 && o.spin_friction_coefficient < 1.0))
+    throw InputError(l.key_path("spin_friction_coefficient"), l.shown("spin_friction_coefficient") + " must lie in [0, 1)");
+  o.hysteresis_coefficient = l.number_or("hysteresis_coefficient", o.hysteresis_coefficient);
+  if (!(o.hysteresis_coefficient >= 0.0 && o.hysteresis_coefficient < 1.0))
+    throw InputError(l.key_path("hysteresis_coefficient"), l.shown("hysteresis_coefficient") + " must lie in [0, 1)");
+  o.oil_volume_fraction = l.number_or("oil_volume_fraction", o.oil_volume_fraction);
+  if (!(o.oil_volume_fraction >= 0.0 && o.oil_volume_fraction <= 1.0))
+    throw InputError(l.key_path("oil_volume_fraction"), l.shown("oil_volume_fraction") + " must lie in [0, 1]");
+  if (l.has("traction")) {
+    TableReader t = l.table("traction");
+    o.traction = read_traction(t);
+  }
+  l.finish();
+  return o;
+}
+
 Case build_case(const toml::table& root) {
   TableReader top(root, "");
   Case c;
@@ -235,6 +327,11 @@ Case build_case(const toml::table& root) {
     TableReader o = top.table("options");
     c.options = read_options(o);
   }
+  if (top.has("losses")) {
+    TableReader l = top.table("losses");
+    c.losses = read_losses(l);
+  }
+  if (!c.losses.traction) c.losses.traction = std::make_shared<EyringLimitingShearTraction>(5e6, 0.08);
   top.finish();
   check_assembly(c.bearing, c.options);
   return c;
@@ -242,25 +339,33 @@ Case build_case(const toml::table& root) {
 
 } // namespace
 
-Case load_case_string(const std::string& text, const std::string& source_name) {
-  toml::table root;
+namespace {
+toml::table parse_text(const std::string& text, const std::string& source_name) {
   try {
-    root = toml::parse(text, source_name);
+    return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
        << e.description();
     throw InputError("", source_name + ": " + os.str());
   }
-  return build_case(root);
+}
+} // namespace
+
+Case load_case_table(const toml::table& root) { return build_case(root); }
+
+Case load_case_string(const std::string& text, const std::string& source_name) {
+  return build_case(parse_text(text, source_name));
 }
 
-Case load_case_file(const std::string& path) {
+toml::table parse_case_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("", "cannot read case file '" + path + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return load_case_string(ss.str(), path);
+  return parse_text(ss.str(), path);
 }
+
+Case load_case_file(const std::string& path) { return build_case(parse_case_file(path)); }
 
 } // namespace rbsim

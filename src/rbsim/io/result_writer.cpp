@@ -1,5 +1,6 @@
 #include "rbsim/io/result_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -30,6 +31,16 @@ nlohmann::json contact_json(const ContactReport& c) {
           {"spin_to_roll", c.spin_to_roll},
           {"film_stiffness_N_per_m", c.film_stiffness_N_per_m},
           {"film_conductance_W_per_m2K", c.film_conductance_W_per_m2K}};
+}
+
+nlohmann::json loss_json(const LossReport& l) {
+  nlohmann::json j = {{"model", l.model},
+                      {"total_W", l.total_W},
+                      {"torque_Nm", l.torque_Nm},
+                      {"by_source_W", l.by_source_W},
+                      {"by_surface_W", l.by_surface_W}};
+  if (!l.warnings.empty()) j["warnings"] = l.warnings;
+  return j;
 }
 
 void check_finite(const nlohmann::json& j, const std::string& path) {
@@ -84,14 +95,56 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
       if (c.bearing.type == BearingType::split_inner_ring_ball) ej["inner_second_half"] = contact_json(e.inner_second);
       elements.push_back(std::move(ej));
     }
+    if (!r.losses.empty()) {
+      const LossReport& primary = r.losses.front();
+      for (std::size_t i = 0; i < elements.size() && i < primary.element_inner_W.size(); ++i) {
+        elements[i]["inner"]["heat_W"] = primary.element_inner_W[i];
+        elements[i]["outer"]["heat_W"] = primary.element_outer_W[i];
+      }
+    }
     qs["elements"] = std::move(elements);
     if (!q.warnings.empty()) qs["warnings"] = q.warnings;
     j["quasi_static"] = std::move(qs);
   }
+  if (!r.losses.empty()) {
+    nlohmann::json l = loss_json(r.losses.front());
+    if (r.losses.size() > 1) {
+      nlohmann::json others = nlohmann::json::array();
+      for (std::size_t i = 1; i < r.losses.size(); ++i) others.push_back(loss_json(r.losses[i]));
+      l["comparison"] = std::move(others);
+    }
+    j["losses"] = std::move(l);
+  }
   return j;
 }
 
-std::string elements_csv(const Case& c, const QuasiStaticResult& q) {
+std::string losses_table(const std::vector<LossReport>& reports) {
+  std::vector<std::string> sources;
+  for (const LossReport& l : reports)
+    for (const auto& [k, v] : l.by_source_W)
+      if (std::find(sources.begin(), sources.end(), k) == sources.end()) sources.push_back(k);
+  std::string out = fmt::format("  {:<22}", "loss (W)");
+  for (const LossReport& l : reports) out += fmt::format(" {:>12}", l.model);
+  out += "\n";
+  for (const std::string& s : sources) {
+    out += fmt::format("  {:<22}", s);
+    for (const LossReport& l : reports) {
+      const auto it = l.by_source_W.find(s);
+      out += it == l.by_source_W.end() ? fmt::format(" {:>12}", "-") : fmt::format(" {:>12.4f}", it->second);
+    }
+    out += "\n";
+  }
+  out += fmt::format("  {:<22}", "total");
+  for (const LossReport& l : reports) out += fmt::format(" {:>12.4f}", l.total_W);
+  out += fmt::format("\n  {:<22}", "torque (N m)");
+  for (const LossReport& l : reports) out += fmt::format(" {:>12.5f}", l.torque_Nm);
+  out += "\n";
+  for (const LossReport& l : reports)
+    for (const std::string& w : l.warnings) out += "  warning (" + l.model + "): " + w + "\n";
+  return out;
+}
+
+std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossReport* heat) {
   std::ostringstream os;
   os << std::setprecision(10);
   os << "element,row,azimuth_deg";
@@ -101,7 +154,9 @@ std::string elements_csv(const Case& c, const QuasiStaticResult& q) {
        << "_half_width_m," << side << "_half_length_m," << side << "_approach_m," << side << "_film_central_m," << side
        << "_film_min_m," << side << "_lambda," << side << "_spin_to_roll";
   if (c.bearing.type == BearingType::split_inner_ring_ball) os << ",inner_second_load_N,inner_second_contact_angle_deg";
-  os << ",centrifugal_force_N,gyroscopic_moment_Nm\n";
+  os << ",centrifugal_force_N,gyroscopic_moment_Nm";
+  if (heat != nullptr) os << ",inner_heat_W,outer_heat_W";
+  os << "\n";
   for (std::size_t i = 0; i < q.elements.size(); ++i) {
     const ElementReport& e = q.elements[i];
     os << i << "," << e.row << "," << e.azimuth_rad * rad_to_deg;
@@ -111,7 +166,9 @@ std::string elements_csv(const Case& c, const QuasiStaticResult& q) {
          << k->film_min_m << "," << k->lambda << "," << k->spin_to_roll;
     if (c.bearing.type == BearingType::split_inner_ring_ball)
       os << "," << e.inner_second.load_N << "," << e.inner_second.contact_angle_rad * rad_to_deg;
-    os << "," << e.centrifugal_force_N << "," << e.gyroscopic_moment_Nm << "\n";
+    os << "," << e.centrifugal_force_N << "," << e.gyroscopic_moment_Nm;
+    if (heat != nullptr) os << "," << heat->element_inner_W[i] << "," << heat->element_outer_W[i];
+    os << "\n";
   }
   return os.str();
 }
@@ -120,6 +177,7 @@ std::string console_table(const Case& c, const Results& r) {
   std::string out = fmt::format("rbsim: case '{}' ({})\n", c.name, to_string(c.bearing.type));
   if (!r.quasi_static) return out;
   const QuasiStaticResult& q = *r.quasi_static;
+  if (!r.losses.empty()) out += "losses (primary model first):\n" + losses_table(r.losses);
   out += fmt::format("quasi-static: converged in {} iterations, residual {:.1e} of the load\n", q.iterations,
                      q.residual_relative);
   out += fmt::format("  displacement: radial {:.3f} um, axial {:.3f} um, tilt {:.4f} mrad\n",
@@ -163,7 +221,7 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
   check_finite(summary, "");
   const std::string json_text = summary.dump(2) + "\n";
   std::string csv;
-  if (r.quasi_static) csv = elements_csv(c, *r.quasi_static);
+  if (r.quasi_static) csv = elements_csv(c, *r.quasi_static, r.losses.empty() ? nullptr : &r.losses.front());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());

@@ -11,7 +11,9 @@
 namespace rbsim {
 
 nlohmann::json summary_json(const Case& c, const Results& r);
-std::string elements_csv(const Case& c, const QuasiStaticResult& q);
+std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossReport* heat = nullptr);
+/// Side-by-side table of loss models (one column per model).
+std::string losses_table(const std::vector<LossReport>& reports);
 std::string console_table(const Case& c, const Results& r);
 
 /// Writes summary.json (+ elements.csv) into dir atomically (temporary files renamed into place).

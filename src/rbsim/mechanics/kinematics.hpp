@@ -17,6 +17,8 @@ struct BallKinematics {
   double spin_radial_rad_s = 0.0;  ///< eta component
   double spin_to_roll_inner = 0.0; ///< omega_spin / omega_roll at the inner contact
   double spin_to_roll_outer = 0.0;
+  double spin_inner_rad_s = 0.0; ///< spin of the ball relative to the inner ring about the contact normal
+  double spin_outer_rad_s = 0.0;
   double entrainment_inner_m_s = 0.0; ///< rolling (entrainment) speed at the inner contact centre
   double entrainment_outer_m_s = 0.0;
   /// Gyroscopic moment J omega_m omega_eta about the tangential axis, the contacts must supply it (N m).

@@ -1,0 +1,162 @@
+#include "rbsim/losses/whole_bearing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/database.hpp"
+#include "rbsim/core/embedded_data.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/losses/static_capacity.hpp"
+
+namespace rbsim {
+
+namespace {
+const toml::table& palmgren_data() {
+  static const toml::table db =
+      toml::parse(std::string_view(embedded::palmgren_toml), std::string_view("data/palmgren.toml"));
+  return db;
+}
+const toml::table& skf_data() {
+  static const toml::table db =
+      toml::parse(std::string_view(embedded::skf_friction_toml), std::string_view("data/skf_friction.toml"));
+  return db;
+}
+double number_at(const toml::table& t, std::string_view path) {
+  const auto v = t.at_path(path).value<double>();
+  if (!v) throw ModelError("data file entry '" + std::string(path) + "' is missing");
+  return *v;
+}
+
+/// ISO 76 static equivalent load factors: X0 = 0.6, Y0 = 0.5 (deep groove); angular contact X0 = 0.5 with
+/// Y0 from 0.46 at 15 deg to 0.26 at 40 deg (ISO 76 Table 3, linear in between).
+double static_equivalent_load(BearingType t, double alpha, double Fr, double Fa) {
+  double X0 = 0.6, Y0 = 0.5;
+  if (t != BearingType::deep_groove_ball) {
+    const double deg = std::clamp(alpha * 180.0 / constants::pi, 15.0, 40.0);
+    X0 = 0.5;
+    Y0 = 0.46 + (0.26 - 0.46) * (deg - 15.0) / 25.0;
+  }
+  return std::max(Fr, X0 * Fr + Y0 * std::abs(Fa));
+}
+
+/// Radial and axial load of each row, from the element loads of the solved state.
+void row_loads(const LossContext& c, double Fr[2], double Fa[2], double alpha[2]) {
+  double fy[2] = {0, 0}, fz[2] = {0, 0}, wsum[2] = {0, 0};
+  for (int r = 0; r < 2; ++r) Fa[r] = alpha[r] = 0.0;
+  for (const ElementReport& e : c.state.elements) {
+    for (const ContactReport* k : {&e.inner, &e.inner_second}) {
+      const double radial = k->load_N * std::cos(k->contact_angle_rad);
+      fy[e.row] += radial * std::cos(e.azimuth_rad);
+      fz[e.row] += radial * std::sin(e.azimuth_rad);
+      Fa[e.row] += k->load_N * std::sin(k->contact_angle_rad);
+      alpha[e.row] += k->load_N * std::abs(k->contact_angle_rad);
+      wsum[e.row] += k->load_N;
+    }
+  }
+  for (int r = 0; r < 2; ++r) {
+    Fr[r] = std::hypot(fy[r], fz[r]);
+    alpha[r] = wsum[r] > 0.0 ? alpha[r] / wsum[r] : c.bearing.free_contact_angle_rad();
+  }
+}
+} // namespace
+
+double palmgren_viscous_moment_Nm(double f0, double nu_cSt, double n_rpm, double dm_m) {
+  const double dm_mm = dm_m * 1e3;
+  const double nun = std::max(nu_cSt * n_rpm, 2000.0);
+  return 1e-7 * f0 * std::pow(nun, 2.0 / 3.0) * dm_mm * dm_mm * dm_mm * 1e-3;
+}
+
+double palmgren_f0(const LossContext& c) {
+  if (c.options.palmgren_f0 > 0.0) return c.options.palmgren_f0;
+  return number_at(palmgren_data(),
+                   "f0." + to_string(c.bearing.type) + "." + std::string(to_string(c.options.lubrication)));
+}
+
+LossReport palmgren_losses(const LossContext& c) {
+  LossReport r = c.empty_report("palmgren");
+  const BearingGeometry& g = c.bearing;
+  const double n = c.relative_speed_rpm(), w = c.relative_speed_rad_s();
+  const double M0 = palmgren_viscous_moment_Nm(palmgren_f0(c), c.viscosity_cSt(), n, g.pitch_diameter_m) * g.rows();
+  double Fr[2], Fa[2], alpha[2];
+  row_loads(c, Fr, Fa, alpha);
+  const double C0_row = c.options.static_load_rating_N > 0.0 ? c.options.static_load_rating_N / g.rows()
+                                                             : static_load_rating_N(g) / g.rows();
+  const std::string type = to_string(g.type);
+  double M1 = 0.0;
+  for (int row = 0; row < g.rows(); ++row) {
+    double f1 = c.options.palmgren_f1, P1 = Fr[row];
+    if (is_ball(g.type)) {
+      if (f1 <= 0.0) {
+        const double Fs = static_equivalent_load(g.type, alpha[row], Fr[row], Fa[row]);
+        f1 = number_at(palmgren_data(), "f1." + type + ".z") *
+             std::pow(std::max(Fs, 0.0) / C0_row, number_at(palmgren_data(), "f1." + type + ".y"));
+      }
+      // Harris: deep groove P1 = max(0.9 Fa cot(alpha) - 0.1 Fr, Fr); angular contact P1 = max(Fa - 0.1 Fr, Fr).
+      const double a = std::max(alpha[row], 1e-3);
+      P1 = g.type == BearingType::deep_groove_ball ? std::max(0.9 * Fa[row] / std::tan(a) - 0.1 * Fr[row], Fr[row])
+                                                   : std::max(std::abs(Fa[row]) - 0.1 * Fr[row], Fr[row]);
+    } else if (f1 <= 0.0) {
+      f1 = number_at(palmgren_data(), "f1." + type + ".constant");
+    }
+    M1 += f1 * P1 * g.pitch_diameter_m;
+  }
+  r.add("viscous_M0", Surface::oil, M0 * std::abs(w));
+  book_to_contacts_by_load(c, "load_M1", M1 * std::abs(w), r);
+  r.finish(w);
+  return r;
+}
+
+LossReport skf_losses(const LossContext& c) {
+  const BearingGeometry& g = c.bearing;
+  if (g.type != BearingType::deep_groove_ball)
+    throw InputError("losses.models", "the SKF model's constants are transcribed for deep_groove_ball bearings only "
+                                      "(data/skf_friction.toml)");
+  if (c.options.skf_series.empty())
+    throw InputError("losses.skf_series", "required for the SKF model (bearing series, e.g. \"62\")");
+  if (!(g.inner_ring_bore_m > 0.0)) throw InputError("bearing.bore_diameter", "required for the SKF model");
+  if (!(g.outer_ring_diameter_m > 0.0)) throw InputError("bearing.outer_diameter", "required for the SKF model");
+  const toml::table& db = skf_data();
+  const std::string series = "deep_groove_ball.series." + c.options.skf_series;
+  if (!db.at_path(series).is_table())
+    throw InputError("losses.skf_series", "\"" + c.options.skf_series + "\" has no constants in data/skf_friction.toml");
+  LossReport r = c.empty_report("skf");
+  const double R1 = number_at(db, series + ".R1"), R2 = number_at(db, series + ".R2");
+  const double S1 = number_at(db, series + ".S1"), S2 = number_at(db, series + ".S2");
+  const double Kz = number_at(db, "deep_groove_ball.K_z");
+  const double d = g.inner_ring_bore_m * 1e3, D = g.outer_ring_diameter_m * 1e3, dm = 0.5 * (d + D);
+  const double n = c.relative_speed_rpm(), nu = c.viscosity_cSt(), w = c.relative_speed_rad_s();
+  const double Fr = c.operating.radial_load_N, Fa = std::abs(c.operating.axial_load_N);
+  double Grr = 0.0, Gsl = 0.0;
+  if (Fa == 0.0) {
+    Grr = R1 * std::pow(dm, 1.96) * std::pow(Fr, 0.54);
+    Gsl = S1 * std::pow(dm, -0.26) * std::pow(Fr, 5.0 / 3.0);
+  } else {
+    const double C0 = c.options.static_load_rating_N > 0.0 ? c.options.static_load_rating_N : static_load_rating_N(g);
+    const double alpha_F = 24.6 * std::pow(Fa / C0, 0.24) * constants::pi / 180.0;
+    Grr = R1 * std::pow(dm, 1.96) * std::pow(Fr + R2 / std::sin(alpha_F) * Fa, 0.54);
+    Gsl = S1 * std::pow(dm, -0.145) *
+          std::cbrt(std::pow(Fr, 5.0) + S2 * std::pow(dm, 1.5) / std::sin(alpha_F) * std::pow(Fa, 4.0));
+  }
+  const double phi_ish = 1.0 / (1.0 + 1.84e-9 * std::pow(n * dm, 1.28) * std::pow(nu, 0.64));
+  const bool oil = c.options.lubrication == LubricationMethod::oil_bath || c.options.lubrication == LubricationMethod::oil_jet;
+  const double Krs = number_at(db, oil ? "factors.K_rs_low_oil_bath" : "factors.K_rs_grease");
+  const double phi_rs = 1.0 / std::exp(Krs * nu * n * (d + D) * std::sqrt(Kz / (2.0 * (D - d))));
+  const double phi_bl = 1.0 / std::exp(2.6e-8 * std::pow(n * nu, 1.4) * dm);
+  const double mu_sl = phi_bl * number_at(db, "factors.mu_bl") + (1.0 - phi_bl) * c.options.skf_mu_ehl;
+  const double M_rr = phi_ish * phi_rs * Grr * std::pow(nu * n, 0.6) * 1e-3; // N mm -> N m
+  const double M_sl = Gsl * mu_sl * 1e-3;
+  // Drag in an oil bath, the rolling-element term 0.4 V_M K_ball d_m^5 n^2 (N mm), K_ball = i K_z (d + D)/(D - d) 1e-12.
+  const double K_ball = Kz * (d + D) / (D - d) * 1e-12;
+  const double M_drag =
+      c.options.lubrication == LubricationMethod::oil_bath ? 0.4 * c.options.skf_drag_VM * K_ball * std::pow(dm, 5.0) * n * n * 1e-3 : 0.0;
+  const double aw = std::abs(w);
+  book_to_contacts_by_load(c, "rolling", M_rr * aw, r);
+  book_to_contacts_by_load(c, "sliding", M_sl * aw, r);
+  if (c.options.seal_torque_Nm > 0.0) r.add("seals", Surface::inner_raceway, c.options.seal_torque_Nm * aw);
+  if (M_drag > 0.0) r.add("drag", Surface::oil, M_drag * aw);
+  r.finish(w);
+  return r;
+}
+
+} // namespace rbsim

@@ -1,0 +1,68 @@
+#include "rbsim/traction/traction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rbsim/lubricant/lubricant.hpp"
+
+namespace rbsim {
+
+namespace {
+double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+} // namespace
+
+double ConstantTraction::coefficient(const TractionState& s) const { return mu_ * sign(s.sliding_speed_m_s); }
+
+double EyringLimitingShearTraction::coefficient(const TractionState& s) const {
+  if (s.sliding_speed_m_s == 0.0 || s.mean_pressure_Pa <= 0.0 || s.film_m <= 0.0) return 0.0;
+  const double p = s.mean_pressure_Pa;
+  const double eta = roelands_viscosity(s.viscosity_Pa_s, s.pressure_viscosity_per_Pa, p);
+  const double shear_rate = std::abs(s.sliding_speed_m_s) / s.film_m;
+  const double tau = std::min(tau0_ * std::asinh(eta * shear_rate / tau0_), limit_ * p);
+  return sign(s.sliding_speed_m_s) * tau / p;
+}
+
+GuptaPrintedTraction::Parameters GuptaPrintedTraction::parameters(const TractionState& s) {
+  // P0 does not define W, U, T. Reading used (docs/theory/traction.md): the Hamrock-Dowson groups of the contact,
+  // W = w/(E' Rx) per unit length (line) or Q/(E' Rx^2) (point), U = eta0 u/(E' Rx), T = T / 273.15 K.
+  const double Ep = s.reduced_modulus_Pa, R = s.Rx_m;
+  const double W = s.length_m > 0.0 ? s.load_N / (s.length_m * Ep * R) : s.load_N / (Ep * R * R);
+  const double U = s.viscosity_Pa_s * s.entrainment_speed_m_s / (Ep * R);
+  const double T = s.temperature_K / 273.15;
+  Parameters k{};
+  k.A = -0.5164 * std::pow(W, 0.7102) * std::pow(U, 0.5353) * std::pow(T, -0.4159);
+  k.B = 4.6747e4 * std::pow(W, -0.0725) * std::pow(U, 0.2831) * std::pow(T, 0.079635);
+  k.C = 3.4129e-6 * std::pow(W, -0.021) * std::pow(U, 0.274) * std::pow(T, -0.4796);
+  k.D = 0.5164 * std::pow(W, 0.7102) * std::pow(U, 0.5353) * std::pow(T, -0.4159);
+  return k;
+}
+
+double GuptaPrintedTraction::coefficient(const TractionState& s) const {
+  if (s.entrainment_speed_m_s <= 0.0 || s.load_N <= 0.0) return 0.0;
+  const Parameters k = parameters(s);
+  const double S = std::abs(s.slide_roll_ratio());
+  return sign(s.sliding_speed_m_s) * ((k.A + k.B * S) * std::exp(-k.C * S) + k.D);
+}
+
+std::vector<std::string> GuptaPrintedTraction::warnings() const {
+  return {"traction model gupta_p0_printed uses P0 eq. 12-13 as printed: B ~ 1e4 and C ~ 1e-6 give mu growing "
+          "almost linearly with the slide-roll ratio with no maximum below S ~ 1e5; results are not physical "
+          "(docs/theory/traction.md)"};
+}
+
+double MixedLubricationTraction::asperity_load_share(double lambda) {
+  if (lambda >= 3.0) return 0.0;
+  if (lambda < 0.4) return 1.0;
+  // Zhou & Hoeprich (1991), fluid share W_h / W = 1.21 Lambda^0.64 / (1 + 0.37 Lambda^1.26), for 0.4 <= Lambda < 3.
+  const double fluid = 1.21 * std::pow(lambda, 0.64) / (1.0 + 0.37 * std::pow(lambda, 1.26));
+  return std::clamp(1.0 - fluid, 0.0, 1.0);
+}
+
+double MixedLubricationTraction::coefficient(const TractionState& s) const {
+  if (s.sliding_speed_m_s == 0.0) return 0.0;
+  const double phi = asperity_load_share(s.lambda);
+  const double fluid = phi < 1.0 ? fluid_->coefficient(s) : 0.0;
+  return fluid * (1.0 - phi) + sign(s.sliding_speed_m_s) * mu_a_ * phi;
+}
+
+} // namespace rbsim
