@@ -5,8 +5,10 @@
 #include <string>
 
 #include "rbsim/app/pipeline.hpp"
+#include "rbsim/app/sweep.hpp"
 #include "rbsim/contact/hertz_point.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/losses/losses.hpp"
 
 namespace {
 
@@ -51,6 +53,34 @@ void BM_HertzPointExact(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HertzPointExact)->Unit(benchmark::kNanosecond);
+
+/// Loss evaluation of one operating point on an already solved quasi-static state.
+void loss_benchmark(benchmark::State& state, const char* example, const char* model) {
+  const rbsim::Case c = load(std::string("examples/") + example + ".toml");
+  const rbsim::QuasiStaticResult qs = rbsim::solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  const rbsim::LossContext ctx{c.bearing, c.lubricant, c.operating, qs, c.losses};
+  for (auto _ : state) {
+    auto r = rbsim::evaluate_losses(model, ctx);
+    benchmark::DoNotOptimize(r.total_W);
+  }
+}
+BENCHMARK_CAPTURE(loss_benchmark, p0_needle, "p0_needle_bearing", "p0_needle")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(loss_benchmark, p2_spindle, "p2_spindle_pair", "p2_spindle")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(loss_benchmark, skf_6206, "skf_6206", "skf")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(loss_benchmark, palmgren_p0, "p0_needle_bearing", "palmgren")->Unit(benchmark::kMicrosecond);
+
+/// A 1000-point sweep of the P0 example (10 speeds x 100 loads), mechanics + losses, on all cores.
+void BM_SweepP0Thousand(benchmark::State& state) {
+  const toml::table base = rbsim::parse_case_file(std::string(RBSIM_SOURCE_DIR) + "/examples/p0_needle_bearing.toml");
+  const std::vector<rbsim::SweepAxis> axes = {rbsim::parse_sweep_axis("operating.outer_ring_speed=4000:9000:10", base),
+                                              rbsim::parse_sweep_axis("operating.radial_load=2000:4500:100", base)};
+  for (auto _ : state) {
+    auto points = rbsim::run_sweep(base, axes, static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(points.size());
+  }
+  state.counters["points_per_s"] = benchmark::Counter(1000.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SweepP0Thousand)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 

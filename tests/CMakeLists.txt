@@ -8,13 +8,25 @@ function(rbsim_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rbsim_gtest(unit_tests unit/test_units.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp)
+rbsim_gtest(unit_tests unit/test_units.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp
+            unit/test_traction.cpp)
 rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_film.cpp
-            verification/test_equilibrium.cpp verification/test_arrangements.cpp)
-rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp)
+            verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp)
+rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
+            validation/test_p0_losses.cpp)
 
 add_test(NAME validation.hamrock_209_independent
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/hamrock_209.py $<TARGET_FILE:rbsim_cli>)
 add_test(NAME cli.user_journeys
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.py $<TARGET_FILE:rbsim_cli>
                  ${CMAKE_SOURCE_DIR}/examples)
+add_test(NAME validation.skf_6206_hand_calculation
+         COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/skf_6206.py $<TARGET_FILE:rbsim_cli>
+                 ${CMAKE_SOURCE_DIR}/examples)
+
+# Known deviations (docs/validation.md): expected to fail until the model meets the paper.
+add_executable(validation_known_deviations validation/known_deviations.cpp)
+target_link_libraries(validation_known_deviations PRIVATE rbsim GTest::gtest_main rbsim_warnings)
+target_compile_definitions(validation_known_deviations PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME validation.known_deviations COMMAND validation_known_deviations)
+set_tests_properties(validation.known_deviations PROPERTIES WILL_FAIL TRUE)

@@ -51,15 +51,16 @@ int sweep_command(const std::string& case_path, const std::vector<std::string>& 
   std::vector<rbsim::SweepAxis> axes;
   for (const std::string& v : vary) axes.push_back(rbsim::parse_sweep_axis(v, base));
   const auto points = rbsim::run_sweep(base, axes, threads);
-  const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+  const std::filesystem::path dir =
+      out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw rbsim::InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
   rbsim::write_file_atomically(dir / "sweep.csv", rbsim::sweep_csv(axes, points));
   std::size_t failed = 0;
   for (const auto& p : points) failed += p.ok ? 0 : 1;
-  std::cout << "rbsim: sweep of '" << c.name << "': " << points.size() << " points, " << failed << " failed; written to "
-            << (dir / "sweep.csv").string() << "\n";
+  std::cout << "rbsim: sweep of '" << c.name << "': " << points.size() << " points, " << failed
+            << " failed; written to " << (dir / "sweep.csv").string() << "\n";
   return 0;
 }
 

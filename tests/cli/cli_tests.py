@@ -117,5 +117,33 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run("example", "no_such_example")
     check("unknown example", r.returncode == 2, r.stderr)
 
+    # 6. Losses: compare-losses prints every applicable model; the P0 example reports its breakdown.
+    r = run("compare-losses", str(examples / "p0_needle_bearing.toml"))
+    check("compare-losses", r.returncode == 0 and "p0_needle" in r.stdout and "palmgren" in r.stdout, r.stdout + r.stderr)
+    summary = json.loads((tmp / "p0_needle_bearing" / "summary.json").read_text())
+    for key in ("model", "total_W", "torque_Nm", "by_source_W", "by_surface_W"):
+        check(f"losses.{key}", key in summary.get("losses", {}))
+    check("per-contact heat", "heat_W" in summary["quasi_static"]["elements"][0]["outer"])
+
+    # 7. Sweep: 10 speeds x 100 loads = 1000 points of the P0 example; the first load (-4.5 N) is invalid and must
+    # fail alone.
+    out = tmp / "sweep"
+    r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", "operating.outer_ring_speed=4000:9000:10",
+            "--vary", "operating.radial_load=-4.5:4500:100", "--out", str(out))
+    check("sweep runs", r.returncode == 0, r.stderr)
+    lines = (out / "sweep.csv").read_text().strip().splitlines() if (out / "sweep.csv").exists() else []
+    check("sweep rows", len(lines) == 1001, len(lines))
+    if lines:
+        header = lines[0].split(",")
+        status = header.index("status")
+        rows = [l for l in lines[1:]]
+        failed_rows = [l for l in rows if ",failed," in l]
+        check("sweep failing points", len(failed_rows) == 10, len(failed_rows))
+        check("sweep error names the key", all("operating.radial_load" in l for l in failed_rows), failed_rows[:1])
+        check("sweep columns", "losses.total_W" in header and "quasi_static.max_inner_load_N" in header, header)
+    for bad in ("operating.outer_ring_speed=4000:9000", "operating.no_such_key=1:2:3", "operating.outer_ring_speed=1:2:0"):
+        r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", bad, "--out", str(tmp / "bad_sweep"))
+        check(f"bad --vary {bad}", r.returncode == 2 and not (tmp / "bad_sweep").exists(), r.stderr)
+
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

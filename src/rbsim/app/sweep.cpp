@@ -48,8 +48,10 @@ void set_value(toml::table& t, const std::string& key, const std::string& value,
   toml::table* cur = &t;
   const std::vector<std::string> parts = split(key, '.');
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) cur = (*cur)[parts[i]].as_table();
-  if (as_number) cur->insert_or_assign(parts.back(), units::parse_number(value));
-  else cur->insert_or_assign(parts.back(), value);
+  if (as_number)
+    cur->insert_or_assign(parts.back(), units::parse_number(value));
+  else
+    cur->insert_or_assign(parts.back(), value);
 }
 
 std::map<std::string, double> main_outputs(const Results& r) {
@@ -100,9 +102,7 @@ SweepAxis parse_sweep_axis(const std::string& spec, const toml::table& base) {
     start = units::parse_number(parts[0]);
     stop = units::parse_number(parts[1]);
     count_d = units::parse_number(parts[2]);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("--vary", "\"" + spec + "\": " + e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw InputError("--vary", "\"" + spec + "\": " + e.what()); }
   if (!(count_d >= 1.0 && count_d <= 1e6 && count_d == std::floor(count_d)))
     throw InputError("--vary", "\"" + spec + "\": COUNT must be an integer in [1, 1e6]");
   toml::table copy = base;

@@ -202,7 +202,8 @@ std::shared_ptr<const TractionModel> read_traction(TableReader& t) {
   const auto fluid_model = [&](const std::string& kind) -> std::unique_ptr<TractionModel> {
     if (kind == "constant") {
       const double mu = t.number_or("coefficient", 0.05);
-      if (!(mu >= 0.0 && mu < 1.0)) throw InputError(t.key_path("coefficient"), t.shown("coefficient") + " must lie in [0, 1)");
+      if (!(mu >= 0.0 && mu < 1.0))
+        throw InputError(t.key_path("coefficient"), t.shown("coefficient") + " must lie in [0, 1)");
       return std::make_unique<ConstantTraction>(mu);
     }
     if (kind == "gupta_p0_printed") {
@@ -216,7 +217,8 @@ std::shared_ptr<const TractionModel> read_traction(TableReader& t) {
     TableReader::require_positive(t.key_path("eyring_stress"), tau0, t.shown("eyring_stress"));
     const double limit = t.number_or("limiting_shear_coefficient", 0.08);
     if (!(limit > 0.0 && limit < 1.0))
-      throw InputError(t.key_path("limiting_shear_coefficient"), t.shown("limiting_shear_coefficient") + " must lie in (0, 1)");
+      throw InputError(t.key_path("limiting_shear_coefficient"),
+                       t.shown("limiting_shear_coefficient") + " must lie in (0, 1)");
     return std::make_unique<EyringLimitingShearTraction>(tau0, limit);
   };
   std::shared_ptr<const TractionModel> out;
@@ -247,11 +249,11 @@ LossOptions read_losses(TableReader& l) {
     }
   }
   const std::string lub = l.choice("lubrication", {"grease", "oil_mist", "oil_air", "oil_jet", "oil_bath"}, "oil_bath");
-  o.lubrication = lub == "grease" ? LubricationMethod::grease
+  o.lubrication = lub == "grease"     ? LubricationMethod::grease
                   : lub == "oil_mist" ? LubricationMethod::oil_mist
-                  : lub == "oil_air" ? LubricationMethod::oil_air
-                  : lub == "oil_jet" ? LubricationMethod::oil_jet
-                                     : LubricationMethod::oil_bath;
+                  : lub == "oil_air"  ? LubricationMethod::oil_air
+                  : lub == "oil_jet"  ? LubricationMethod::oil_jet
+                                      : LubricationMethod::oil_bath;
   const auto positive_number = [&](const char* key, double fallback) {
     const double v = l.number_or(key, fallback);
     if (l.has(key) && !(v > 0.0)) throw InputError(l.key_path(key), l.shown(key) + " must be positive");
@@ -261,10 +263,12 @@ LossOptions read_losses(TableReader& l) {
   o.palmgren_f1 = positive_number("palmgren_f1", 0.0);
   o.static_load_rating_N = l.quantity_or("static_load_rating", d::force, 0.0);
   if (l.has("static_load_rating"))
-    TableReader::require_positive(l.key_path("static_load_rating"), o.static_load_rating_N, l.shown("static_load_rating"));
+    TableReader::require_positive(l.key_path("static_load_rating"), o.static_load_rating_N,
+                                  l.shown("static_load_rating"));
   if (l.has("skf_series")) o.skf_series = l.string("skf_series");
   o.skf_drag_VM = l.number_or("skf_drag_VM", 0.0);
-  if (o.skf_drag_VM < 0.0) throw InputError(l.key_path("skf_drag_VM"), l.shown("skf_drag_VM") + " must not be negative");
+  if (o.skf_drag_VM < 0.0)
+    throw InputError(l.key_path("skf_drag_VM"), l.shown("skf_drag_VM") + " must not be negative");
   o.skf_mu_ehl = positive_number("skf_mu_ehl", 0.05);
   o.seal_torque_Nm = l.quantity_or("seal_torque", d::moment, 0.0);
   TableReader::require_non_negative(l.key_path("seal_torque"), o.seal_torque_Nm, l.shown("seal_torque"));
@@ -273,7 +277,8 @@ LossOptions read_losses(TableReader& l) {
                                     l.shown("rolling_friction_length"));
   o.spin_friction_coefficient = l.number_or("spin_friction_coefficient", o.spin_friction_coefficient);
   if (!(o.spin_friction_coefficient >= 0.0 && o.spin_friction_coefficient < 1.0))
-    throw InputError(l.key_path("spin_friction_coefficient"), l.shown("spin_friction_coefficient") + " must lie in [0, 1)");
+    throw InputError(l.key_path("spin_friction_coefficient"),
+                     l.shown("spin_friction_coefficient") + " must lie in [0, 1)");
   o.hysteresis_coefficient = l.number_or("hysteresis_coefficient", o.hysteresis_coefficient);
   if (!(o.hysteresis_coefficient >= 0.0 && o.hysteresis_coefficient < 1.0))
     throw InputError(l.key_path("hysteresis_coefficient"), l.shown("hysteresis_coefficient") + " must lie in [0, 1)");

@@ -48,8 +48,9 @@ LossReport p2_spindle_losses(const LossContext& c) {
     }
   }
   // Eq. 4, per bearing, half of its heat to each raceway (P2).
-  const double Mv = palmgren_viscous_moment_Nm(palmgren_f0(c), c.viscosity_cSt(), c.relative_speed_rpm(),
-                                               g.pitch_diameter_m) * g.rows();
+  const double Mv =
+      palmgren_viscous_moment_Nm(palmgren_f0(c), c.viscosity_cSt(), c.relative_speed_rpm(), g.pitch_diameter_m) *
+      g.rows();
   r.add("viscous", Surface::inner_raceway, 0.5 * Mv * aw);
   r.add("viscous", Surface::outer_raceway, 0.5 * Mv * aw);
   r.finish(w);

@@ -15,7 +15,9 @@ struct LossContext {
   const QuasiStaticResult& state;
   const LossOptions& options;
 
-  [[nodiscard]] double relative_speed_rad_s() const { return operating.inner_speed_rad_s - operating.outer_speed_rad_s; }
+  [[nodiscard]] double relative_speed_rad_s() const {
+    return operating.inner_speed_rad_s - operating.outer_speed_rad_s;
+  }
   /// |n_i - n_o| in r/min, as the catalogue formulas want it.
   [[nodiscard]] double relative_speed_rpm() const;
   /// Kinematic viscosity at the lubricant temperature, mm^2/s.

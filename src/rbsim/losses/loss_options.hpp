@@ -22,10 +22,10 @@ struct LossOptions {
   double skf_drag_VM = 0.0;          ///< SKF oil-bath drag variable V_M (catalogue diagram); 0: no drag
   double skf_mu_ehl = 0.05;          ///< full-film sliding coefficient (0.05 mineral, 0.04 synthetic)
   double seal_torque_Nm = 0.0;
-  double rolling_friction_length_m = 0.0002e-3; ///< P2 eq. 2 f_k
-  double spin_friction_coefficient = 0.01;      ///< P2 eq. 3 mu
-  double hysteresis_coefficient = 0.01;         ///< P0: xi, Johnson hysteresis loss factor for steel
-  double oil_volume_fraction = 0.1;             ///< P0 eq. 17: oil share of the oil-air mixture in the bearing
+  double rolling_friction_length_m = 0.0002e-3;  ///< P2 eq. 2 f_k
+  double spin_friction_coefficient = 0.01;       ///< P2 eq. 3 mu
+  double hysteresis_coefficient = 0.01;          ///< P0: xi, Johnson hysteresis loss factor for steel
+  double oil_volume_fraction = 0.1;              ///< P0 eq. 17: oil share of the oil-air mixture in the bearing
   std::shared_ptr<const TractionModel> traction; ///< for sliding losses; default Eyring
 };
 

@@ -6,11 +6,16 @@ namespace rbsim {
 
 const char* to_string(Surface s) {
   switch (s) {
-  case Surface::inner_raceway: return "inner_raceway";
-  case Surface::outer_raceway: return "outer_raceway";
-  case Surface::rolling_elements: return "rolling_elements";
-  case Surface::cage: return "cage";
-  case Surface::oil: return "oil";
+  case Surface::inner_raceway:
+    return "inner_raceway";
+  case Surface::outer_raceway:
+    return "outer_raceway";
+  case Surface::rolling_elements:
+    return "rolling_elements";
+  case Surface::cage:
+    return "cage";
+  case Surface::oil:
+    return "oil";
   }
   return "unknown";
 }

@@ -13,22 +13,32 @@ const std::vector<std::string>& known_loss_models() {
 
 const char* to_string(LubricationMethod m) {
   switch (m) {
-  case LubricationMethod::grease: return "grease";
-  case LubricationMethod::oil_mist: return "oil_mist";
-  case LubricationMethod::oil_air: return "oil_air";
-  case LubricationMethod::oil_jet: return "oil_jet";
-  case LubricationMethod::oil_bath: return "oil_bath";
+  case LubricationMethod::grease:
+    return "grease";
+  case LubricationMethod::oil_mist:
+    return "oil_mist";
+  case LubricationMethod::oil_air:
+    return "oil_air";
+  case LubricationMethod::oil_jet:
+    return "oil_jet";
+  case LubricationMethod::oil_bath:
+    return "oil_bath";
   }
   return "unknown";
 }
 
 LossReport evaluate_losses(const std::string& model, const LossContext& c) {
   LossReport r;
-  if (model == "palmgren") r = palmgren_losses(c);
-  else if (model == "skf") r = skf_losses(c);
-  else if (model == "p2_spindle") r = p2_spindle_losses(c);
-  else if (model == "p0_needle") r = p0_needle_losses(c);
-  else throw InputError("losses.models", "\"" + model + "\" is not a loss model");
+  if (model == "palmgren")
+    r = palmgren_losses(c);
+  else if (model == "skf")
+    r = skf_losses(c);
+  else if (model == "p2_spindle")
+    r = p2_spindle_losses(c);
+  else if (model == "p0_needle")
+    r = p0_needle_losses(c);
+  else
+    throw InputError("losses.models", "\"" + model + "\" is not a loss model");
   if (c.options.traction)
     for (const std::string& wmsg : c.options.traction->warnings()) r.warnings.push_back(wmsg);
   return r;
@@ -39,8 +49,10 @@ std::vector<std::string> applicable_loss_models(const BearingGeometry& g, const 
   if (g.type == BearingType::deep_groove_ball && !o.skf_series.empty() && g.inner_ring_bore_m > 0.0 &&
       g.outer_ring_diameter_m > 0.0)
     out.push_back("skf");
-  if (is_ball(g.type)) out.push_back("p2_spindle");
-  else out.push_back("p0_needle");
+  if (is_ball(g.type))
+    out.push_back("p2_spindle");
+  else
+    out.push_back("p0_needle");
   return out;
 }
 

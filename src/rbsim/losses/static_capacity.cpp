@@ -9,7 +9,8 @@ double static_load_rating_N(const BearingGeometry& g, HertzMethod method) {
   const double D = g.element_diameter_m;
   const double alpha = g.free_contact_angle_rad();
   const double ca = std::cos(alpha);
-  if (!is_ball(g.type)) return 44e6 * (1.0 - D * ca / g.pitch_diameter_m) * g.element_count * g.element_length_m * D * ca;
+  if (!is_ball(g.type))
+    return 44e6 * (1.0 - D * ca / g.pitch_diameter_m) * g.element_count * g.element_length_m * D * ca;
   const double Ep = reduced_modulus(g.ring_material, g.element_material);
   const double gamma = D * ca / g.pitch_diameter_m;
   const double limit_Pa = 4.2e9;

@@ -119,7 +119,8 @@ LossReport skf_losses(const LossContext& c) {
   const toml::table& db = skf_data();
   const std::string series = "deep_groove_ball.series." + c.options.skf_series;
   if (!db.at_path(series).is_table())
-    throw InputError("losses.skf_series", "\"" + c.options.skf_series + "\" has no constants in data/skf_friction.toml");
+    throw InputError("losses.skf_series",
+                     "\"" + c.options.skf_series + "\" has no constants in data/skf_friction.toml");
   LossReport r = c.empty_report("skf");
   const double R1 = number_at(db, series + ".R1"), R2 = number_at(db, series + ".R2");
   const double S1 = number_at(db, series + ".S1"), S2 = number_at(db, series + ".S2");
@@ -139,17 +140,20 @@ LossReport skf_losses(const LossContext& c) {
           std::cbrt(std::pow(Fr, 5.0) + S2 * std::pow(dm, 1.5) / std::sin(alpha_F) * std::pow(Fa, 4.0));
   }
   const double phi_ish = 1.0 / (1.0 + 1.84e-9 * std::pow(n * dm, 1.28) * std::pow(nu, 0.64));
-  const bool oil = c.options.lubrication == LubricationMethod::oil_bath || c.options.lubrication == LubricationMethod::oil_jet;
+  const bool oil =
+      c.options.lubrication == LubricationMethod::oil_bath || c.options.lubrication == LubricationMethod::oil_jet;
   const double Krs = number_at(db, oil ? "factors.K_rs_low_oil_bath" : "factors.K_rs_grease");
   const double phi_rs = 1.0 / std::exp(Krs * nu * n * (d + D) * std::sqrt(Kz / (2.0 * (D - d))));
   const double phi_bl = 1.0 / std::exp(2.6e-8 * std::pow(n * nu, 1.4) * dm);
   const double mu_sl = phi_bl * number_at(db, "factors.mu_bl") + (1.0 - phi_bl) * c.options.skf_mu_ehl;
   const double M_rr = phi_ish * phi_rs * Grr * std::pow(nu * n, 0.6) * 1e-3; // N mm -> N m
   const double M_sl = Gsl * mu_sl * 1e-3;
-  // Drag in an oil bath, the rolling-element term 0.4 V_M K_ball d_m^5 n^2 (N mm), K_ball = i K_z (d + D)/(D - d) 1e-12.
+  // Drag in an oil bath, the rolling-element term 0.4 V_M K_ball d_m^5 n^2 (N mm), K_ball = i K_z (d + D)/(D - d)
+  // 1e-12.
   const double K_ball = Kz * (d + D) / (D - d) * 1e-12;
-  const double M_drag =
-      c.options.lubrication == LubricationMethod::oil_bath ? 0.4 * c.options.skf_drag_VM * K_ball * std::pow(dm, 5.0) * n * n * 1e-3 : 0.0;
+  const double M_drag = c.options.lubrication == LubricationMethod::oil_bath
+                            ? 0.4 * c.options.skf_drag_VM * K_ball * std::pow(dm, 5.0) * n * n * 1e-3
+                            : 0.0;
   const double aw = std::abs(w);
   book_to_contacts_by_load(c, "rolling", M_rr * aw, r);
   book_to_contacts_by_load(c, "sliding", M_sl * aw, r);

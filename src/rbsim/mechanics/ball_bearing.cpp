@@ -589,8 +589,8 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     e.inner = report(s.inner[main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
                      s.kin.spin_inner_rad_s, g.inner_raceway_roughness_m);
     if (model.inner_count() == 2)
-      e.inner_second = report(s.inner[1 - main_inner], true, s.kin.entrainment_inner_m_s,
-                              s.kin.spin_to_roll_inner, s.kin.spin_inner_rad_s, g.inner_raceway_roughness_m);
+      e.inner_second = report(s.inner[1 - main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
+                              s.kin.spin_inner_rad_s, g.inner_raceway_roughness_m);
     e.outer = report(s.outer, false, s.kin.entrainment_outer_m_s, s.kin.spin_to_roll_outer, s.kin.spin_outer_rad_s,
                      g.outer_raceway_roughness_m);
     res.max_inner_load_N = std::max({res.max_inner_load_N, e.inner.load_N, e.inner_second.load_N});

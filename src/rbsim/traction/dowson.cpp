@@ -61,13 +61,13 @@ DowsonContactForces dowson_contact_forces(const DowsonContactInputs& in, double 
   const double U = in.viscosity_Pa_s * in.entrainment_speed_m_s / (Ep * 2.0 * R);
   const double V = in.viscosity_Pa_s * in.sliding_speed_m_s / (Ep * R); // eq. 21
   const double Qbar = in.load_N / (L * Ep * R);
-  const double q = std::sqrt(Qbar / (2.0 * constants::pi)); // eq. 25: q = p0 / E'
+  const double q = std::sqrt(Qbar / (2.0 * constants::pi));                          // eq. 25: q = p0 / E'
   const double H = 1.6 * std::pow(G, 0.6) * std::pow(U, 0.7) / std::pow(Qbar, 0.13); // eq. 27
   f.film_m = H * R;
   f.traction_integral = dowson_traction_integral(G, q);
   const double rolling = std::pow(G, -0.3) * std::pow(U, 0.7);
-  f.traction_N = L * Ep * R * (-9.2 * rolling + V * f.traction_integral / H);  // eq. 16
-  f.rolling_force_N = L * Ep * R * 18.4 * (1.0 + c_n * gamma) * rolling;         // eq. 17
+  f.traction_N = L * Ep * R * (-9.2 * rolling + V * f.traction_integral / H); // eq. 16
+  f.rolling_force_N = L * Ep * R * 18.4 * (1.0 + c_n * gamma) * rolling;      // eq. 17
   return f;
 }
 

@@ -4,20 +4,20 @@
 namespace rbsim {
 
 struct DowsonContactInputs {
-  double load_N = 0.0;            ///< Q_n, roller-raceway load
-  double length_m = 0.0;          ///< L, roller effective length
-  double radius_m = 0.0;          ///< R_n
-  double modulus_Pa = 0.0;        ///< E' = E / (1 - sigma^2) (P3 convention)
-  double viscosity_Pa_s = 0.0;    ///< eta at the oil supply temperature
+  double load_N = 0.0;         ///< Q_n, roller-raceway load
+  double length_m = 0.0;       ///< L, roller effective length
+  double radius_m = 0.0;       ///< R_n
+  double modulus_Pa = 0.0;     ///< E' = E / (1 - sigma^2) (P3 convention)
+  double viscosity_Pa_s = 0.0; ///< eta at the oil supply temperature
   double pressure_viscosity_per_Pa = 0.0;
   double entrainment_speed_m_s = 0.0; ///< U_n (P3 eq. 19-20)
   double sliding_speed_m_s = 0.0;     ///< V_n (P3 eq. 22-23), signed
 };
 
 struct DowsonContactForces {
-  double traction_N = 0.0;      ///< F_n (eq. 16): -rolling resistance + sliding traction
-  double rolling_force_N = 0.0; ///< F_vn (eq. 17): hydrodynamic rolling (viscous) force
-  double film_m = 0.0;          ///< h_n from eq. 27
+  double traction_N = 0.0;        ///< F_n (eq. 16): -rolling resistance + sliding traction
+  double rolling_force_N = 0.0;   ///< F_vn (eq. 17): hydrodynamic rolling (viscous) force
+  double film_m = 0.0;            ///< h_n from eq. 27
   double traction_integral = 0.0; ///< I_n (eq. 24)
 };
 

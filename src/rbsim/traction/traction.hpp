@@ -18,9 +18,9 @@ struct TractionState {
   double pressure_viscosity_per_Pa = 0.0;
   double temperature_K = 313.15;
   double reduced_modulus_Pa = 0.0;
-  double Rx_m = 0.0;                  ///< effective radius in the rolling direction
-  double load_N = 0.0;                ///< contact (or slice) load
-  double length_m = 0.0;              ///< line contact: length carrying load_N; 0 for point contacts
+  double Rx_m = 0.0;     ///< effective radius in the rolling direction
+  double load_N = 0.0;   ///< contact (or slice) load
+  double length_m = 0.0; ///< line contact: length carrying load_N; 0 for point contacts
   [[nodiscard]] double slide_roll_ratio() const {
     return entrainment_speed_m_s > 0.0 ? sliding_speed_m_s / entrainment_speed_m_s : 0.0;
   }
