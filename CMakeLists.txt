@@ -67,6 +67,7 @@ add_library(rbsim
   src/rbsim/losses/static_capacity.cpp
   src/rbsim/losses/whole_bearing.cpp
   src/rbsim/losses/local_models.cpp
+  src/rbsim/losses/harris_six.cpp
   src/rbsim/losses/losses.cpp
   src/rbsim/io/case_loader.cpp
   src/rbsim/io/result_writer.cpp

@@ -4,6 +4,7 @@
 
 #include "../test_support.hpp"
 #include "rbsim/core/constants.hpp"
+#include "rbsim/losses/harris_six.hpp"
 #include "rbsim/losses/local_models.hpp"
 #include "rbsim/losses/losses.hpp"
 #include "rbsim/losses/static_capacity.hpp"
@@ -92,4 +93,42 @@ TEST(Losses, NoSpeedNoLoss) {
   Case c = test::example_case("p0_needle_bearing");
   c.operating.outer_speed_rad_s = 0.0;
   for (const LossReport& r : compare_losses(c)) EXPECT_EQ(r.total_W, 0.0) << r.model;
+}
+
+// Heathcote's free-rolling lines for Coulomb friction in a conforming contact: y_r = 0.347 a, from
+// y_r - y_r^3/3 = 1/3 (zero net tangential force over q(y) ~ 1 - y^2/a^2).
+TEST(HarrisSix, DifferentialSlidingRollingLinesAtHeathcotePosition) {
+  const ConstantTraction coulomb(0.05);
+  TractionState s;
+  s.entrainment_speed_m_s = 10.0;
+  double line = 0.0;
+  const double P = differential_sliding_power(coulomb, s, 1000.0, 2e-3, 500.0, 6e-3, &line);
+  EXPECT_NEAR(line, 0.3473, 5e-4);
+  EXPECT_GT(P, 0.0);
+  // Closed form for Coulomb: P = mu omega/(2 R_d) int q(y) |y_r^2 - y^2| dy.
+  const double a = 2e-3, yr = line * a;
+  double ref = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double y = -a + (i + 0.5) * 2.0 * a / n;
+    ref += 0.75 * 1000.0 / a * (1 - y * y / (a * a)) * std::abs(yr * yr - y * y) * 2.0 * a / n;
+  }
+  ref *= 0.05 * 500.0 / (2.0 * 6e-3);
+  EXPECT_NEAR(P / ref, 1.0, 1e-3);
+  EXPECT_EQ(differential_sliding_power(coulomb, s, 1000.0, 2e-3, 0.0, 6e-3), 0.0); // no rolling, no sliding
+}
+
+// P1 eq. 13 as a check: H = 1.05e-4 n M (n in r/min, M in N mm) is the power of the friction torque; the constant
+// is 2 pi / 60 x 1e-3 = 1.0472e-4 rounded (0.27 %).
+TEST(HarrisSix, TotalHeatIsTorqueTimesSpeed) {
+  const Case c = test::example_case("p1_split_inner_ring");
+  const Results r = run_case(c);
+  const LossReport& h = r.losses.front();
+  ASSERT_EQ(h.model, "harris_six");
+  const double n = 16000.0, M_Nmm = h.torque_Nm * 1e3;
+  EXPECT_NEAR(h.total_W / (2.0 * M_PI / 60.0 * 1e-3 * n * M_Nmm), 1.0, 1e-12);
+  EXPECT_NEAR(h.total_W / (1.05e-4 * n * M_Nmm), 1.0, 0.003);
+  for (const char* source :
+       {"elastic_hysteresis", "differential_sliding", "spin", "ball_cage", "cage_land", "viscous_drag"})
+    EXPECT_GT(h.by_source_W.at(source), 0.0) << source;
 }

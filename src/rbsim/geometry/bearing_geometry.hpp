@@ -30,6 +30,17 @@ struct Crowning {
   double design_load_N = 0.0; ///< logarithmic (Lundberg): load the profile is designed for
 };
 
+enum class CageGuidance { none, outer_ring, inner_ring, rolling_elements };
+
+/// Cage data for the cage friction terms (Harris six-component model, P3's cage-landing friction).
+struct Cage {
+  CageGuidance guidance = CageGuidance::none; ///< none: no cage data given
+  double land_diameter_m = 0.0;               ///< diameter of the guiding land (ring land the cage rides on)
+  double land_width_m = 0.0;                  ///< axial width of the cage-land contact (both lands together)
+  double land_clearance_m = 0.0;              ///< diametral clearance between cage and land
+  double pocket_friction = 0.1;               ///< Coulomb coefficient between element and pocket
+};
+
 struct Preload {
   PreloadKind kind = PreloadKind::none;
   double displacement_m = 0.0; ///< rigid: total axial interference of the pair
@@ -53,6 +64,7 @@ struct BearingGeometry {
   Arrangement arrangement = Arrangement::single;
   double row_spacing_m = 0.0; ///< distance between row centres of a pair
   Preload preload;
+  Cage cage;
   Material ring_material;
   Material element_material;
   double element_roughness_m = 0.05e-6;      ///< Rq

@@ -131,6 +131,26 @@ BearingGeometry read_bearing(TableReader& b) {
     }
     p.finish();
   }
+  if (b.has("cage")) {
+    TableReader k = b.table("cage");
+    const std::string guidance = k.required_choice("guidance", {"outer_ring", "inner_ring", "rolling_elements"});
+    g.cage.guidance = guidance == "outer_ring"   ? CageGuidance::outer_ring
+                      : guidance == "inner_ring" ? CageGuidance::inner_ring
+                                                 : CageGuidance::rolling_elements;
+    if (g.cage.guidance != CageGuidance::rolling_elements) {
+      for (const char* key : {"land_diameter", "land_width", "land_clearance"}) {
+        const double v = k.quantity(key, d::length);
+        TableReader::require_positive(k.key_path(key), v, k.shown(key));
+      }
+      g.cage.land_diameter_m = k.quantity("land_diameter", d::length);
+      g.cage.land_width_m = k.quantity("land_width", d::length);
+      g.cage.land_clearance_m = k.quantity("land_clearance", d::length);
+    }
+    g.cage.pocket_friction = k.number_or("pocket_friction", 0.1);
+    if (!(g.cage.pocket_friction >= 0.0 && g.cage.pocket_friction < 1.0))
+      throw InputError(k.key_path("pocket_friction"), k.shown("pocket_friction") + " must lie in [0, 1)");
+    k.finish();
+  }
   b.accept("designation");
   b.accept("description");
   b.finish();

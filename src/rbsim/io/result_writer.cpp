@@ -39,6 +39,11 @@ nlohmann::json loss_json(const LossReport& l) {
                       {"torque_Nm", l.torque_Nm},
                       {"by_source_W", l.by_source_W},
                       {"by_surface_W", l.by_surface_W}};
+  double inner = 0.0, outer = 0.0;
+  for (double w : l.element_inner_W) inner += w;
+  for (double w : l.element_outer_W) outer += w;
+  // H_i, H_e of P1's network: heat generated at the inner and outer contacts.
+  j["contact_heat_W"] = {{"inner", inner}, {"outer", outer}};
   if (!l.warnings.empty()) j["warnings"] = l.warnings;
   return j;
 }

@@ -1,13 +1,14 @@
 #include "rbsim/losses/losses.hpp"
 
 #include "rbsim/core/errors.hpp"
+#include "rbsim/losses/harris_six.hpp"
 #include "rbsim/losses/local_models.hpp"
 #include "rbsim/losses/whole_bearing.hpp"
 
 namespace rbsim {
 
 const std::vector<std::string>& known_loss_models() {
-  static const std::vector<std::string> names = {"palmgren", "skf", "p2_spindle", "p0_needle"};
+  static const std::vector<std::string> names = {"palmgren", "skf", "p2_spindle", "p0_needle", "harris_six"};
   return names;
 }
 
@@ -37,6 +38,8 @@ LossReport evaluate_losses(const std::string& model, const LossContext& c) {
     r = p2_spindle_losses(c);
   else if (model == "p0_needle")
     r = p0_needle_losses(c);
+  else if (model == "harris_six")
+    r = harris_six_losses(c);
   else
     throw InputError("losses.models", "\"" + model + "\" is not a loss model");
   if (c.options.traction)
@@ -49,10 +52,12 @@ std::vector<std::string> applicable_loss_models(const BearingGeometry& g, const 
   if (g.type == BearingType::deep_groove_ball && !o.skf_series.empty() && g.inner_ring_bore_m > 0.0 &&
       g.outer_ring_diameter_m > 0.0)
     out.push_back("skf");
-  if (is_ball(g.type))
+  if (is_ball(g.type)) {
     out.push_back("p2_spindle");
-  else
+    if (g.cage.guidance != CageGuidance::none) out.push_back("harris_six");
+  } else {
     out.push_back("p0_needle");
+  }
   return out;
 }
 

@@ -573,7 +573,8 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     e.gyroscopic_moment_Nm = s.kin.gyroscopic_moment_Nm;
     e.orbital_speed_rad_s = s.kin.cage_speed_rad_s;
     e.spin_speed_rad_s = std::hypot(s.kin.spin_axial_rad_s, s.kin.spin_radial_rad_s);
-    const auto report = [&](const BallContact& c, bool inner, double u, double spin_roll, double spin, double rq) {
+    const auto report = [&](const BallContact& c, bool inner, double u, double spin_roll, double spin, double roll,
+                            double rq) {
       // Contact angle from the normal: measured from the radial plane, positive in the row's contact direction.
       const double angle = std::atan2(inner ? -c.n_xi : c.n_xi, std::abs(c.n_eta));
       const double gamma = D * std::cos(angle) / g.pitch_diameter_m;
@@ -583,16 +584,17 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
       r.approach_m = std::max(c.delta, 0.0);
       r.spin_to_roll = spin_roll;
       r.spin_rad_s = spin;
+      r.roll_rad_s = roll;
       return r;
     };
     const int main_inner = (model.inner_count() == 2 && s.inner[1].Q > s.inner[0].Q) ? 1 : 0;
     e.inner = report(s.inner[main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
-                     s.kin.spin_inner_rad_s, g.inner_raceway_roughness_m);
+                     s.kin.spin_inner_rad_s, s.kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
     if (model.inner_count() == 2)
       e.inner_second = report(s.inner[1 - main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
-                              s.kin.spin_inner_rad_s, g.inner_raceway_roughness_m);
+                              s.kin.spin_inner_rad_s, s.kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
     e.outer = report(s.outer, false, s.kin.entrainment_outer_m_s, s.kin.spin_to_roll_outer, s.kin.spin_outer_rad_s,
-                     g.outer_raceway_roughness_m);
+                     s.kin.roll_outer_rad_s, g.outer_raceway_roughness_m);
     res.max_inner_load_N = std::max({res.max_inner_load_N, e.inner.load_N, e.inner_second.load_N});
     res.max_outer_load_N = std::max(res.max_outer_load_N, e.outer.load_N);
     res.max_inner_pressure_Pa =

@@ -48,15 +48,15 @@ BallKinematics ball_kinematics(double wi, double wo, double D, double Rc, Contac
   k.spin_axial_rad_s = x[1];
   k.spin_radial_rad_s = x[2];
   // Spin and roll of the ball relative to ring k (which turns about xi at w - omega_m in the cage frame).
-  const auto spin_and_roll = [&](ContactNormal n, double w, double* spin) {
+  const auto spin_and_roll = [&](ContactNormal n, double w, double* spin, double* roll) {
     const double rel_xi = x[1] - (w - x[0]);
     const double rel_eta = x[2];
     *spin = rel_xi * n.n_xi + rel_eta * n.n_eta;
-    const double roll = std::abs(rel_xi * n.n_eta - rel_eta * n.n_xi);
-    return roll > 1e-12 ? *spin / roll : 0.0;
+    *roll = std::abs(rel_xi * n.n_eta - rel_eta * n.n_xi);
+    return *roll > 1e-12 ? *spin / *roll : 0.0;
   };
-  k.spin_to_roll_inner = spin_and_roll(ni, wi, &k.spin_inner_rad_s);
-  k.spin_to_roll_outer = spin_and_roll(no, wo, &k.spin_outer_rad_s);
+  k.spin_to_roll_inner = spin_and_roll(ni, wi, &k.spin_inner_rad_s, &k.roll_inner_rad_s);
+  k.spin_to_roll_outer = spin_and_roll(no, wo, &k.spin_outer_rad_s, &k.roll_outer_rad_s);
   k.entrainment_inner_m_s = std::abs((wi - x[0]) * ri);
   k.entrainment_outer_m_s = std::abs((wo - x[0]) * ro);
   k.gyroscopic_moment_Nm = J * x[0] * x[2];

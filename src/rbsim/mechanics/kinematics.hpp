@@ -19,6 +19,8 @@ struct BallKinematics {
   double spin_to_roll_outer = 0.0;
   double spin_inner_rad_s = 0.0; ///< spin of the ball relative to the inner ring about the contact normal
   double spin_outer_rad_s = 0.0;
+  double roll_inner_rad_s = 0.0; ///< magnitude of the ball's rolling angular velocity relative to the inner ring
+  double roll_outer_rad_s = 0.0;
   double entrainment_inner_m_s = 0.0; ///< rolling (entrainment) speed at the inner contact centre
   double entrainment_outer_m_s = 0.0;
   /// Gyroscopic moment J omega_m omega_eta about the tangential axis, the contacts must supply it (N m).

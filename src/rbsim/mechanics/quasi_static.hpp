@@ -51,6 +51,7 @@ struct ContactReport {
   double entrainment_speed_m_s = 0.0;
   double spin_to_roll = 0.0;
   double spin_rad_s = 0.0; ///< spin of the element relative to the ring about the contact normal (balls)
+  double roll_rad_s = 0.0; ///< rolling angular velocity of the element relative to the ring (balls)
   double film_stiffness_N_per_m = 0.0;
   double film_conductance_W_per_m2K = 0.0;
 };
