@@ -72,7 +72,7 @@ add_library(rbsim
   src/rbsim/io/case_loader.cpp
   src/rbsim/io/result_writer.cpp
   src/rbsim/app/pipeline.cpp
-  src/rbsim/app/sweep.cpp
+  src/rbsim/io/sweep.cpp
   ${RBSIM_EMBEDDED}
   ${RBSIM_EMBEDDED_EXAMPLES})
 add_library(rbsim::rbsim ALIAS rbsim)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "rbsim/app/pipeline.hpp"
-#include "rbsim/app/sweep.hpp"
+#include "rbsim/io/sweep.hpp"
 #include "rbsim/contact/hertz_point.hpp"
 #include "rbsim/io/case_loader.hpp"
 #include "rbsim/losses/losses.hpp"

@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "rbsim/app/pipeline.hpp"
-#include "rbsim/app/sweep.hpp"
+#include "rbsim/io/sweep.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"

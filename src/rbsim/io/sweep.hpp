@@ -1,5 +1,6 @@
 #pragma once
-// Parameter sweeps: a grid of operating points (or any case keys) run in parallel; a failing point records its
+// Parameter sweeps (io: it edits and loads case tables, then runs the pipeline): a grid of operating points (or any
+// case keys) run in parallel; a failing point records its
 // error and does not stop the others (rbsim sweep).
 #include <map>
 #include <string>

@@ -1,4 +1,4 @@
-#include "rbsim/app/sweep.hpp"
+#include "rbsim/io/sweep.hpp"
 
 #include <algorithm>
 #include <atomic>
