@@ -141,6 +141,11 @@ with tempfile.TemporaryDirectory() as tmp:
         check("sweep failing points", len(failed_rows) == 10, len(failed_rows))
         check("sweep error names the key", all("operating.radial_load" in l for l in failed_rows), failed_rows[:1])
         check("sweep columns", "losses.total_W" in header and "quasi_static.max_inner_load_N" in header, header)
+    # Values with an explicit unit.
+    r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", "operating.radial_load=2:4.5:6 kN",
+            "--out", str(tmp / "sweep_kN"), "--threads", "1")
+    text = (tmp / "sweep_kN" / "sweep.csv").read_text() if (tmp / "sweep_kN" / "sweep.csv").exists() else ""
+    check("sweep with unit", r.returncode == 0 and '"4.5 kN",ok' in text and text.count(",ok,") == 6, text[:300])
     for bad in ("operating.outer_ring_speed=4000:9000", "operating.no_such_key=1:2:3", "operating.outer_ring_speed=1:2:0"):
         r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", bad, "--out", str(tmp / "bad_sweep"))
         check(f"bad --vary {bad}", r.returncode == 2 and not (tmp / "bad_sweep").exists(), r.stderr)

@@ -82,6 +82,12 @@ const toml::node& TableReader::node(std::string_view key) const {
   return *n;
 }
 
+std::vector<std::string> TableReader::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  return out;
+}
+
 std::string TableReader::shown(std::string_view key) const {
   const toml::node* n = table_->get(key);
   return n ? node_text(*n) : "(missing)";

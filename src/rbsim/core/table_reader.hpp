@@ -20,6 +20,8 @@ public:
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] std::string key_path(std::string_view key) const;
   [[nodiscard]] bool has(std::string_view key) const;
+  /// Keys present in the table (for families of keys such as pressure_viscosity_<T>).
+  [[nodiscard]] std::vector<std::string> keys() const;
 
   /// Dimensional value: a string "<number> <unit>" whose unit has dimension `d`. A bare number is an error.
   double quantity(std::string_view key, const units::Dimension& d);

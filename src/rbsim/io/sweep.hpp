@@ -1,7 +1,7 @@
 #pragma once
-// Parameter sweeps (io: it edits and loads case tables, then runs the pipeline): a grid of operating points (or any
-// case keys) run in parallel; a failing point records its
-// error and does not stop the others (rbsim sweep).
+// Parameter sweeps (in io/ because it edits and loads case tables before running the pipeline): a grid of
+// operating points, or any case keys, run in parallel; a failing point records its error and does not stop the
+// others (rbsim sweep).
 #include <map>
 #include <string>
 #include <vector>

@@ -89,9 +89,16 @@ Lubricant read_lubricant(TableReader& r, const std::string& name) {
 
   // Pressure-viscosity coefficient at one or two temperatures: keys pressure_viscosity_<T in degC>.
   std::map<double, std::pair<std::string, double>> alphas;
-  for (int T_degC = -40; T_degC <= 200; ++T_degC) {
-    const std::string key = "pressure_viscosity_" + std::to_string(T_degC);
-    if (!r.has(key)) continue;
+  const std::string prefix = "pressure_viscosity_";
+  for (const std::string& key : r.keys()) {
+    if (key.rfind(prefix, 0) != 0) continue;
+    double T_degC = 0.0;
+    try {
+      T_degC = units::parse_number(key.substr(prefix.size()));
+    } catch (const std::invalid_argument&) {
+      throw InputError(r.key_path(key),
+                       "the temperature in the key name must be a number of degC, e.g. pressure_viscosity_40");
+    }
     const double a = r.quantity(key, d::inverse_pressure);
     TableReader::require_positive(r.key_path(key), a, r.shown(key));
     alphas[T_degC + constants::zero_celsius_K] = {key, a};
@@ -99,8 +106,10 @@ Lubricant read_lubricant(TableReader& r, const std::string& name) {
   if (r.has("pressure_viscosity")) {
     const double a = r.quantity("pressure_viscosity", d::inverse_pressure);
     TableReader::require_positive(r.key_path("pressure_viscosity"), a, r.shown("pressure_viscosity"));
+    if (!alphas.empty())
+      throw InputError(r.key_path("pressure_viscosity"),
+                       "give either a constant pressure_viscosity or pressure_viscosity_<T> values, not both");
     alphas[T40] = {"pressure_viscosity", a};
-    alphas.erase(std::next(alphas.find(T40)), alphas.end());
   }
   if (alphas.empty())
     throw InputError(r.key_path("pressure_viscosity"),
