@@ -13,6 +13,7 @@ option(RBSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 set(RBSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH "Debian's python3 (with numpy/scipy) for reference scripts")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -69,6 +70,8 @@ add_library(rbsim
   src/rbsim/losses/local_models.cpp
   src/rbsim/losses/harris_six.cpp
   src/rbsim/losses/losses.cpp
+  src/rbsim/thermal/network.cpp
+  src/rbsim/thermal/transient.cpp
   src/rbsim/io/case_loader.cpp
   src/rbsim/io/result_writer.cpp
   src/rbsim/app/pipeline.cpp
@@ -80,7 +83,8 @@ target_include_directories(rbsim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/sr
 target_compile_features(rbsim PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PRIVATE fmt::fmt
-                                   rbsim_warnings)
+                                   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+                                   SUNDIALS::sunlinsoldense_shared rbsim_warnings)
 
 add_executable(rbsim_cli apps/rbsim/main.cpp)
 set_target_properties(rbsim_cli PROPERTIES OUTPUT_NAME rbsim)

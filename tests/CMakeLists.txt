@@ -11,7 +11,8 @@ endfunction()
 rbsim_gtest(unit_tests unit/test_units.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp
             unit/test_traction.cpp)
 rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_film.cpp
-            verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp)
+            verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp
+            verification/test_thermal_network.cpp)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp)
 

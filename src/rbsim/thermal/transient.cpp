@@ -1,0 +1,238 @@
+// Transient integration of a thermal network: CVODE BDF (stiff, variable order and step) or classical RK4.
+// Capacity nodes are the states; algebraic nodes are eliminated in every right-hand side by solving their
+// balance equations (so the DAE is integrated as an ODE in the capacity temperatures).
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <Eigen/Dense>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "rbsim/core/errors.hpp"
+#include "rbsim/thermal/network.hpp"
+
+namespace rbsim {
+
+namespace {
+
+/// Right-hand side dT_C/dt for the capacity nodes; scratch sized once.
+class NetworkRhs {
+public:
+  explicit NetworkRhs(const ThermalNetwork& net) : net_(net) {
+    for (int i = 0; i < net.size(); ++i) {
+      const ThermalNode& n = net.nodes()[i];
+      if (n.fixed_T_K) continue;
+      if (n.capacity_J_per_K > 0.0)
+        capacity_nodes_.push_back(i);
+      else
+        algebraic_nodes_.push_back(i);
+    }
+    algebraic_index_.assign(net.size(), -1);
+    for (std::size_t k = 0; k < algebraic_nodes_.size(); ++k)
+      algebraic_index_[algebraic_nodes_[k]] = static_cast<int>(k);
+    const int m = static_cast<int>(algebraic_nodes_.size());
+    A_.resize(m, m);
+    b_.resize(m);
+    x_.resize(m);
+    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+    T_.assign(net.size(), 0.0);
+    net_heat_.assign(net.size(), 0.0);
+    for (int i = 0; i < net.size(); ++i)
+      if (net.nodes()[i].fixed_T_K) T_[i] = *net.nodes()[i].fixed_T_K;
+  }
+
+  [[nodiscard]] int states() const { return static_cast<int>(capacity_nodes_.size()); }
+  [[nodiscard]] const std::vector<int>& capacity_nodes() const { return capacity_nodes_; }
+
+  /// Full temperature vector for the capacity temperatures y (algebraic nodes solved).
+  const std::vector<double>& temperatures(const double* y) {
+    for (std::size_t k = 0; k < capacity_nodes_.size(); ++k) T_[capacity_nodes_[k]] = y[k];
+    solve_algebraic();
+    return T_;
+  }
+
+  void evaluate(const double* y, double* ydot) {
+    temperatures(y);
+    net_.heat_balance(T_, net_heat_);
+    for (std::size_t k = 0; k < capacity_nodes_.size(); ++k) {
+      const int i = capacity_nodes_[k];
+      ydot[k] = net_heat_[i] / net_.nodes()[i].capacity_J_per_K;
+    }
+  }
+
+private:
+  void solve_algebraic() {
+    const int m = static_cast<int>(algebraic_nodes_.size());
+    if (m == 0) return;
+    // Two passes re-evaluate temperature-dependent conductances at the updated algebraic temperatures.
+    for (int pass = 0; pass < 2; ++pass) {
+      A_.setZero();
+      b_.setZero();
+      for (int k = 0; k < m; ++k) b_[k] = -net_.nodes()[algebraic_nodes_[k]].source_W;
+      const auto add = [&](int i, int j, double G) {
+        const int ki = algebraic_index_[i];
+        if (ki < 0) return;
+        A_(ki, ki) -= G;
+        const int kj = algebraic_index_[j];
+        if (kj >= 0)
+          A_(ki, kj) += G;
+        else
+          b_[ki] -= G * T_[j];
+      };
+      bool nonlinear = false;
+      for (const ThermalConductance& c : net_.conductances()) {
+        const double G = c.depends_on_temperature ? c.depends_on_temperature(T_[c.a], T_[c.b]) : c.conductance_W_per_K;
+        nonlinear = nonlinear || static_cast<bool>(c.depends_on_temperature);
+        add(c.a, c.b, G);
+        add(c.b, c.a, G);
+      }
+      for (const AdvectiveLink& l : net_.advective_links()) add(l.to, l.from, l.capacity_rate_W_per_K);
+      lu_.compute(A_);
+      x_ = lu_.solve(b_);
+      for (int k = 0; k < m; ++k) T_[algebraic_nodes_[k]] = x_[k];
+      if (!nonlinear) break;
+    }
+  }
+
+  const ThermalNetwork& net_;
+  std::vector<int> capacity_nodes_, algebraic_nodes_, algebraic_index_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_, x_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  std::vector<double> T_, net_heat_;
+};
+
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+struct ContextDeleter {
+  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+
+struct CvodeUserData {
+  NetworkRhs* rhs;
+};
+
+// Exceptions never cross the C boundary: a failure is a negative (unrecoverable) return.
+int cvode_rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* user) {
+  try {
+    auto* data = static_cast<CvodeUserData*>(user);
+    data->rhs->evaluate(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    const int n = static_cast<int>(N_VGetLength(ydot));
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) return 1; // recoverable: CVODE retries with a smaller step
+    return 0;
+  } catch (...) { return -1; }
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) {
+    std::ostringstream os;
+    os << "transient thermal network: " << what << " failed (SUNDIALS flag " << flag << ")";
+    throw SolverError(os.str());
+  }
+}
+
+void store(TransientResult& r, double t, const std::vector<double>& T) {
+  r.times_s.push_back(t);
+  r.T_K.push_back(T);
+}
+
+} // namespace
+
+TransientResult solve_transient(ThermalNetwork net, const std::vector<double>& T0, const std::vector<double>& outputs,
+                                const TransientOptions& o) {
+  net.validate();
+  if (static_cast<int>(T0.size()) != net.size())
+    throw ModelError("transient thermal network: initial temperatures do not match the node count");
+  for (std::size_t k = 1; k < outputs.size(); ++k)
+    if (!(outputs[k] > outputs[k - 1])) throw ModelError("transient thermal network: output times must increase");
+  TransientResult r;
+  NetworkRhs rhs(net);
+  const int n = rhs.states();
+  std::vector<double> y(n);
+  for (int k = 0; k < n; ++k) y[k] = T0[rhs.capacity_nodes()[k]];
+  double t = 0.0;
+  if (o.update) o.update(t, rhs.temperatures(y.data()), net);
+  if (outputs.empty()) return r;
+  if (outputs.front() == 0.0) store(r, 0.0, rhs.temperatures(y.data()));
+
+  if (o.method == TransientMethod::rk4) {
+    std::vector<double> k1(n), k2(n), k3(n), k4(n), tmp(n);
+    for (double tout : outputs) {
+      if (tout <= t) continue;
+      while (t < tout - 1e-12) {
+        const double h = std::min(o.rk4_step_s, tout - t);
+        rhs.evaluate(y.data(), k1.data());
+        for (int k = 0; k < n; ++k) tmp[k] = y[k] + 0.5 * h * k1[k];
+        rhs.evaluate(tmp.data(), k2.data());
+        for (int k = 0; k < n; ++k) tmp[k] = y[k] + 0.5 * h * k2[k];
+        rhs.evaluate(tmp.data(), k3.data());
+        for (int k = 0; k < n; ++k) tmp[k] = y[k] + h * k3[k];
+        rhs.evaluate(tmp.data(), k4.data());
+        for (int k = 0; k < n; ++k) y[k] += h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]);
+        t += h;
+        ++r.steps;
+      }
+      t = tout;
+      store(r, t, rhs.temperatures(y.data()));
+      if (o.update) o.update(t, rhs.temperatures(y.data()), net);
+    }
+    return r;
+  }
+
+  SUNContext raw_ctx = nullptr;
+  check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create");
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx(raw_ctx);
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> yv(N_VNew_Serial(n, ctx.get()));
+  if (!yv) throw SolverError("transient thermal network: N_VNew_Serial failed");
+  for (int k = 0; k < n; ++k) N_VGetArrayPointer(yv.get())[k] = y[k];
+  std::unique_ptr<void, CvodeDeleter> mem(CVodeCreate(CV_BDF, ctx.get()));
+  if (!mem) throw SolverError("transient thermal network: CVodeCreate failed");
+  CvodeUserData data{&rhs};
+  check(CVodeInit(mem.get(), cvode_rhs, 0.0, yv.get()), "CVodeInit");
+  check(CVodeSetUserData(mem.get(), &data), "CVodeSetUserData");
+  check(CVodeSStolerances(mem.get(), o.relative_tolerance, o.absolute_tolerance_K), "CVodeSStolerances");
+  check(CVodeSetMaxNumSteps(mem.get(), 1000000), "CVodeSetMaxNumSteps");
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A(SUNDenseMatrix(n, n, ctx.get()));
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS(
+      SUNLinSol_Dense(yv.get(), A.get(), ctx.get()));
+  check(CVodeSetLinearSolver(mem.get(), LS.get(), A.get()), "CVodeSetLinearSolver");
+  for (double tout : outputs) {
+    if (tout <= t) continue;
+    sunrealtype treached = t;
+    const int flag = CVode(mem.get(), tout, yv.get(), &treached, CV_NORMAL);
+    if (flag < 0) {
+      std::ostringstream os;
+      os << "transient thermal network: CVODE failed at t = " << treached << " s (flag " << flag << ") from";
+      const std::vector<double>& T = rhs.temperatures(N_VGetArrayPointer(yv.get()));
+      for (int i = 0; i < net.size(); ++i) os << " " << net.nodes()[i].name << " = " << T[i] - 273.15 << " degC";
+      throw SolverError(os.str());
+    }
+    t = treached;
+    store(r, t, rhs.temperatures(N_VGetArrayPointer(yv.get())));
+    if (o.update) {
+      o.update(t, rhs.temperatures(N_VGetArrayPointer(yv.get())), net);
+      check(CVodeReInit(mem.get(), t, yv.get()), "CVodeReInit");
+    }
+  }
+  long steps = 0;
+  CVodeGetNumSteps(mem.get(), &steps);
+  r.steps = steps;
+  return r;
+}
+
+} // namespace rbsim

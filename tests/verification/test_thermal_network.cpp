@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rbsim/core/errors.hpp"
+#include "rbsim/thermal/network.hpp"
+
+using namespace rbsim;
+
+namespace {
+// Node A (capacity C, source P) -- G1 -- M (algebraic) -- G2 -- ambient (fixed T0).
+ThermalNetwork two_node(double C, double P, double G1, double G2, double T0) {
+  ThermalNetwork net;
+  const int a = net.add_node({"A", C, std::nullopt, P});
+  const int m = net.add_node({"M", 0.0, std::nullopt, 0.0});
+  const int o = net.add_node({"ambient", 0.0, T0, 0.0});
+  net.add_conductance(a, m, G1, "A-M");
+  net.add_conductance(m, o, G2, "M-ambient");
+  return net;
+}
+} // namespace
+
+TEST(ThermalNetwork, TwoNodeSteadyMatchesAnalytic) {
+  const double C = 500.0, P = 40.0, G1 = 2.0, G2 = 3.0, T0 = 300.0, G = G1 * G2 / (G1 + G2);
+  const SteadyResult s = solve_steady(two_node(C, P, G1, G2, T0));
+  EXPECT_NEAR(s.T_K[0], T0 + P / G, 1e-10);
+  EXPECT_NEAR(s.T_K[1], T0 + P / G2, 1e-10);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-12);
+}
+
+TEST(ThermalNetwork, TwoNodeTransientIsExponential) {
+  const double C = 500.0, P = 40.0, G1 = 2.0, G2 = 3.0, T0 = 300.0, G = G1 * G2 / (G1 + G2);
+  const std::vector<double> times = {0.0, 50.0, 100.0, 250.0, 500.0, 1000.0};
+  for (TransientMethod method : {TransientMethod::cvode_bdf, TransientMethod::rk4}) {
+    TransientOptions o;
+    o.method = method;
+    o.rk4_step_s = 1.0;
+    o.relative_tolerance = 1e-10;
+    o.absolute_tolerance_K = 1e-10;
+    const TransientResult r = solve_transient(two_node(C, P, G1, G2, T0), {T0, T0, T0}, times, o);
+    ASSERT_EQ(r.times_s.size(), times.size());
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const double exact = T0 + P / G * (1.0 - std::exp(-times[k] * G / C));
+      EXPECT_NEAR(r.T_K[k][0], exact, 1e-6) << "t = " << times[k];
+      // The algebraic node follows the capacity node: T_M = (G1 T_A + G2 T0) / (G1 + G2).
+      EXPECT_NEAR(r.T_K[k][1], (G1 * r.T_K[k][0] + G2 * T0) / (G1 + G2), 1e-9);
+    }
+  }
+}
+
+// A stream through two heated nodes back to a fixed inlet: the outlet carries exactly the heat added.
+TEST(ThermalNetwork, AdvectiveStreamCarriesTheHeat) {
+  ThermalNetwork net;
+  const int in = net.add_node({"inlet", 0.0, 320.0, 0.0});
+  const int a = net.add_node({"a", 0.0, std::nullopt, 100.0});
+  const int b = net.add_node({"b", 0.0, std::nullopt, 50.0});
+  const int out = net.add_node({"outlet", 0.0, 320.0, 0.0});
+  const double C = 9.3 / 60000.0 * 870.0 * 1950.0; // 9.3 L/min of oil
+  net.add_advective_link(in, a, C, "in-a");
+  net.add_advective_link(a, b, C, "a-b");
+  net.add_advective_link(b, out, C, "b-out");
+  const SteadyResult s = solve_steady(net);
+  EXPECT_NEAR(s.T_K[a], 320.0 + 100.0 / C, 1e-9);
+  EXPECT_NEAR(s.T_K[b], 320.0 + 150.0 / C, 1e-9);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-12);
+}
+
+// Temperature-dependent conductance (linearised-exact radiation) converges and balances energy.
+TEST(ThermalNetwork, RadiationPicardConvergesWithEnergyBalance) {
+  ThermalNetwork net;
+  const int a = net.add_node({"plate", 100.0, std::nullopt, 200.0});
+  const int o = net.add_node({"room", 0.0, 293.15, 0.0});
+  const double eps_sigma_A = 0.81 * 5.670374419e-8 * 0.2;
+  net.add_temperature_dependent(
+      a, o, [=](double Ta, double Tb) { return eps_sigma_A * (Ta * Ta + Tb * Tb) * (Ta + Tb); }, "radiation");
+  net.add_conductance(a, o, 1.0, "convection");
+  const SteadyResult s = solve_steady(net);
+  const double T = s.T_K[a];
+  EXPECT_NEAR(eps_sigma_A * (T * T * T * T - std::pow(293.15, 4)) + 1.0 * (T - 293.15), 200.0, 1e-6);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+}
+
+TEST(ThermalNetwork, BadNetworksAreClearErrors) {
+  ThermalNetwork net = two_node(500.0, 40.0, 2.0, 3.0, 300.0);
+  EXPECT_THROW(net.add_resistance(0, 1, -0.5, "negative"), ModelError);
+  ThermalNetwork capacity = two_node(-1.0, 40.0, 2.0, 3.0, 300.0);
+  EXPECT_THROW(solve_steady(capacity), ModelError);
+  ThermalNetwork island = two_node(500.0, 40.0, 2.0, 3.0, 300.0);
+  island.add_node({"island", 10.0, std::nullopt, 5.0});
+  try {
+    solve_steady(island);
+    FAIL();
+  } catch (const ModelError& e) { EXPECT_NE(std::string(e.what()).find("island"), std::string::npos) << e.what(); }
+  ThermalNetwork stream = two_node(500.0, 40.0, 2.0, 3.0, 300.0);
+  stream.add_advective_link(0, 1, 0.0, "oil");
+  try {
+    solve_steady(stream);
+    FAIL();
+  } catch (const ModelError& e) { EXPECT_NE(std::string(e.what()).find("no flow"), std::string::npos) << e.what(); }
+}
