@@ -5,9 +5,9 @@
 #include <string>
 
 #include "rbsim/app/pipeline.hpp"
-#include "rbsim/io/sweep.hpp"
 #include "rbsim/contact/hertz_point.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/sweep.hpp"
 #include "rbsim/losses/losses.hpp"
 
 namespace {

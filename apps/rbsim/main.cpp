@@ -8,11 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "rbsim/app/pipeline.hpp"
-#include "rbsim/io/sweep.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
 #include "rbsim/io/result_writer.hpp"
+#include "rbsim/io/sweep.hpp"
 
 namespace {
 

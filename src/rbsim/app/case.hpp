@@ -7,8 +7,27 @@
 #include "rbsim/losses/loss_options.hpp"
 #include "rbsim/lubricant/lubricant.hpp"
 #include "rbsim/mechanics/quasi_static.hpp"
+#include "rbsim/thermal/p1_network.hpp"
 
 namespace rbsim {
+
+/// The [thermal] section: which network, how to run it (docs/case-file.md).
+struct ThermalOptions {
+  std::string network = "p1_oil_circuit";
+  bool transient = true;
+  double duration_s = 3.0 * 3600.0;
+  double output_interval_s = 60.0;
+  TransientMethod method = TransientMethod::cvode_bdf;
+  double rk4_step_s = 1.0;
+  double ambient_K = 299.15;
+  double initial_K = 299.15;
+  double oil_flow_m3_per_s = 0.0;
+  double tank_volume_m3 = 0.0;
+  bool penetration_from_fit = true; ///< P1 eq. 32 at the case's speed and flow; else `penetration_rate`
+  double penetration_rate = 1.0;
+  P1Resistances resistances;
+  P1Capacities capacities;
+};
 
 struct Case {
   std::string name;
@@ -19,6 +38,7 @@ struct Case {
   OperatingPoint operating;
   QuasiStaticOptions options;
   LossOptions losses;
+  ThermalOptions thermal;
 };
 
 /// Analyses this version can run.

@@ -5,14 +5,34 @@
 
 #include "rbsim/app/case.hpp"
 #include "rbsim/losses/loss_report.hpp"
+#include "rbsim/thermal/network.hpp"
 
 namespace rbsim {
+
+/// Thermal network run (steady: one time point).
+struct ThermalRunResult {
+  std::vector<std::string> names; ///< network nodes, then "oil_outlet"
+  std::vector<double> times_s;
+  std::vector<std::vector<double>> T_degC; ///< per time, per name
+  std::vector<double> oil_heat_W;          ///< heat taken up by the oil, per time
+  double penetration_rate = 1.0;
+  double inner_heat_W = 0.0, outer_heat_W = 0.0; ///< H_i, H_e fed to the network
+  bool transient = true;
+  long steps = 0;
+  double energy_imbalance_relative = 0.0; ///< steady runs
+};
 
 struct Results {
   std::optional<QuasiStaticResult> quasi_static;
   /// Loss models in the order the case names them; the first is the primary result (`losses.` in summary.json).
   std::vector<LossReport> losses;
+  std::optional<ThermalRunResult> thermal;
 };
+
+/// P1's network for a case: resistances, capacities (tank from the lubricant), penetration rate, H_i and H_e.
+ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double* penetration_rate);
+/// The thermal stage on the losses of one model (constant heat: the coupling loop is a later stage).
+ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 
 /// Every applicable loss model on the case's operating point (rbsim compare-losses).
 std::vector<LossReport> compare_losses(const Case& c);

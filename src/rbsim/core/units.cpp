@@ -53,6 +53,9 @@ std::string describe(const Dimension& d) {
       {dim::thermal_conductivity, "thermal conductivity"},
       {dim::specific_heat, "specific heat capacity"},
       {dim::inverse_temperature, "1/temperature"},
+      {dim::thermal_resistance, "thermal resistance"},
+      {dim::heat_capacity, "heat capacity"},
+      {dim::volume, "volume"},
   };
   for (const auto& [k, name] : known)
     if (k == d) return name;

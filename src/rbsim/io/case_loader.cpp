@@ -313,6 +313,75 @@ LossOptions read_losses(TableReader& l) {
   return o;
 }
 
+ThermalOptions read_thermal(TableReader& t) {
+  ThermalOptions o;
+  o.network = t.required_choice("network", {"p1_oil_circuit"});
+  o.transient = t.choice("mode", {"transient", "steady"}, "transient") == "transient";
+  o.duration_s = t.quantity_or("duration", d::time, o.duration_s);
+  TableReader::require_positive(t.key_path("duration"), o.duration_s, t.shown("duration"));
+  o.output_interval_s = t.quantity_or("output_interval", d::time, o.output_interval_s);
+  TableReader::require_positive(t.key_path("output_interval"), o.output_interval_s, t.shown("output_interval"));
+  if (o.duration_s / o.output_interval_s > 1e6)
+    throw InputError(t.key_path("output_interval"), t.shown("output_interval") + " gives more than 1e6 output times");
+  o.method =
+      t.choice("method", {"cvode", "rk4"}, "cvode") == "cvode" ? TransientMethod::cvode_bdf : TransientMethod::rk4;
+  o.rk4_step_s = t.quantity_or("rk4_step", d::time, o.rk4_step_s);
+  TableReader::require_positive(t.key_path("rk4_step"), o.rk4_step_s, t.shown("rk4_step"));
+  o.ambient_K = t.quantity("ambient_temperature", d::temperature);
+  o.initial_K = t.quantity_or("initial_temperature", d::temperature, o.ambient_K);
+  o.oil_flow_m3_per_s = t.quantity("oil_flow", d::volume_flow);
+  TableReader::require_positive(t.key_path("oil_flow"), o.oil_flow_m3_per_s, t.shown("oil_flow"));
+  o.tank_volume_m3 = t.quantity("tank_volume", d::volume);
+  TableReader::require_positive(t.key_path("tank_volume"), o.tank_volume_m3, t.shown("tank_volume"));
+  if (t.has("penetration_rate") && t.is_table("penetration_rate"))
+    throw InputError(t.key_path("penetration_rate"), "must be \"p1_fit\" or a number in (0, 1]");
+  if (t.has("penetration_rate")) {
+    if (t.shown("penetration_rate") == "\"p1_fit\"") {
+      t.accept("penetration_rate");
+    } else {
+      o.penetration_from_fit = false;
+      o.penetration_rate = t.number("penetration_rate");
+      if (!(o.penetration_rate > 0.0 && o.penetration_rate <= 1.0))
+        throw InputError(t.key_path("penetration_rate"), t.shown("penetration_rate") + " must lie in (0, 1]");
+    }
+  }
+  {
+    TableReader r = t.table("resistances");
+    P1Resistances& R = o.resistances;
+    for (auto [key, field] : {std::pair{"Rh0", &R.Rh0},
+                              {"Rz0", &R.Rz0},
+                              {"Reh", &R.Reh},
+                              {"Rzi", &R.Rzi},
+                              {"Re", &R.Re},
+                              {"Ri", &R.Ri},
+                              {"Rb", &R.Rb},
+                              {"Rbr", &R.Rbr},
+                              {"Rer", &R.Rer},
+                              {"Rir", &R.Rir},
+                              {"Rr0", &R.Rr0}}) {
+      *field = r.quantity(key, d::thermal_resistance);
+      TableReader::require_positive(r.key_path(key), *field, r.shown(key));
+    }
+    r.finish();
+  }
+  {
+    TableReader k = t.table("capacities");
+    P1Capacities& C = o.capacities;
+    for (auto [key, field] : {std::pair{"spindle", &C.spindle},
+                              {"inner_ring", &C.inner_ring},
+                              {"balls", &C.balls},
+                              {"outer_ring", &C.outer_ring},
+                              {"housing", &C.housing}}) {
+      *field = k.quantity(key, d::heat_capacity);
+      TableReader::require_positive(k.key_path(key), *field, k.shown(key));
+    }
+    k.accept("source");
+    k.finish();
+  }
+  t.finish();
+  return o;
+}
+
 Case build_case(const toml::table& root) {
   TableReader top(root, "");
   Case c;
@@ -356,6 +425,13 @@ Case build_case(const toml::table& root) {
     TableReader l = top.table("losses");
     c.losses = read_losses(l);
   }
+  if (top.has("thermal")) {
+    TableReader t = top.table("thermal");
+    c.thermal = read_thermal(t);
+  }
+  const bool wants_thermal = std::find(c.analyses.begin(), c.analyses.end(), "thermal") != c.analyses.end();
+  if (wants_thermal && !top.has("thermal"))
+    throw InputError("thermal", "the thermal analysis needs a [thermal] section");
   if (!c.losses.traction) c.losses.traction = std::make_shared<EyringLimitingShearTraction>(5e6, 0.08);
   top.finish();
   check_assembly(c.bearing, c.options);

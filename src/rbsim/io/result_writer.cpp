@@ -111,6 +111,23 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
     if (!q.warnings.empty()) qs["warnings"] = q.warnings;
     j["quasi_static"] = std::move(qs);
   }
+  if (r.thermal) {
+    const ThermalRunResult& t = *r.thermal;
+    nlohmann::json th;
+    nlohmann::json temps;
+    for (std::size_t i = 0; i < t.names.size(); ++i) temps[t.names[i]] = t.T_degC.back()[i];
+    th["temperatures_degC"] = std::move(temps);
+    th["mode"] = t.transient ? "transient" : "steady";
+    th["time_s"] = t.times_s.back();
+    th["penetration_rate"] = t.penetration_rate;
+    th["heat_W"] = {{"inner", t.inner_heat_W}, {"outer", t.outer_heat_W}};
+    th["oil_heat_W"] = t.oil_heat_W.back();
+    if (t.transient)
+      th["integrator_steps"] = t.steps;
+    else
+      th["energy_imbalance_relative"] = t.energy_imbalance_relative;
+    j["thermal"] = std::move(th);
+  }
   if (!r.losses.empty()) {
     nlohmann::json l = loss_json(r.losses.front());
     if (r.losses.size() > 1) {
@@ -183,6 +200,14 @@ std::string console_table(const Case& c, const Results& r) {
   if (!r.quasi_static) return out;
   const QuasiStaticResult& q = *r.quasi_static;
   if (!r.losses.empty()) out += "losses (primary model first):\n" + losses_table(r.losses);
+  if (r.thermal) {
+    const ThermalRunResult& t = *r.thermal;
+    out += fmt::format("thermal ({} after {:.0f} s, penetration rate {:.4f}, H_i {:.1f} W, H_e {:.1f} W):\n",
+                       t.transient ? "transient" : "steady", t.times_s.back(), t.penetration_rate, t.inner_heat_W,
+                       t.outer_heat_W);
+    for (std::size_t i = 0; i < t.names.size(); ++i)
+      out += fmt::format("  {:<12} {:8.2f} degC\n", t.names[i], t.T_degC.back()[i]);
+  }
   out += fmt::format("quasi-static: converged in {} iterations, residual {:.1e} of the load\n", q.iterations,
                      q.residual_relative);
   out += fmt::format("  displacement: radial {:.3f} um, axial {:.3f} um, tilt {:.4f} mrad\n",
@@ -204,6 +229,19 @@ std::string console_table(const Case& c, const Results& r) {
                        e.outer.film_min_m * 1e6, e.outer.lambda);
   }
   return out;
+}
+
+std::string thermal_history_csv(const ThermalRunResult& t, double losses_W) {
+  std::ostringstream os;
+  os << std::setprecision(10) << "time_s";
+  for (const std::string& n : t.names) os << "," << n << "_degC";
+  os << ",oil_heat_W,losses_W\n";
+  for (std::size_t k = 0; k < t.times_s.size(); ++k) {
+    os << t.times_s[k];
+    for (double T : t.T_degC[k]) os << "," << T;
+    os << "," << t.oil_heat_W[k] << "," << losses_W << "\n";
+  }
+  return os.str();
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
@@ -231,6 +269,8 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
   if (r.quasi_static) write_file_atomically(dir / "elements.csv", csv);
+  if (r.thermal && r.thermal->transient)
+    write_file_atomically(dir / "thermal_history.csv", thermal_history_csv(*r.thermal, r.losses.front().total_W));
   write_file_atomically(dir / "summary.json", json_text);
 }
 

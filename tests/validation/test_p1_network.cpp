@@ -1,0 +1,70 @@
+// P1 (001_f5494af90fe2c7c8) thermal network with the oil circuit: Table 1 resistances, 16 000 r/min, 9.3 L/min,
+// 120 L tank, ambient 26 degC, the five Table 4 load conditions (examples/p1_split_inner_ring.toml).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_support.hpp"
+#include "rbsim/thermal/p1_network.hpp"
+
+using namespace rbsim;
+
+namespace {
+Case p1_condition(double axial_N, double radial_N) {
+  Case c = test::example_case("p1_split_inner_ring");
+  c.operating.axial_load_N = axial_N;
+  c.operating.radial_load_N = radial_N;
+  return c;
+}
+const double table4[5][2] = {{3123, 2611}, {3399, 2611}, {3821, 2598}, {4105, 2596}, {4657, 2607}};
+} // namespace
+
+// Eq. 32 at the test point: delta(16000, 9.3) = 0.7272 (minus signs restored, MODELS.md).
+TEST(ValidationP1Network, PenetrationRateAtTheTestPoint) {
+  EXPECT_NEAR(p1_penetration_rate(16000.0, 9.3), 0.6193 - 3.83e-5 * 16000 + 0.0712 * 9.3 + 8.825e-10 * 16000 * 16000 -
+                                                     0.004 * 9.3 * 9.3 + 1.2e-6 * 16000 * 9.3,
+              1e-12);
+  EXPECT_GT(p1_penetration_rate(16000.0, 9.3), 0.0);
+  EXPECT_LT(p1_penetration_rate(16000.0, 9.3), 1.0);
+}
+
+// P1's finding (sec. 4): with the corrected network (delta < 1) the outer ring runs hotter than with delta = 1,
+// over a 3 h transient, for every Table 4 condition.
+TEST(ValidationP1Network, CorrectedNetworkMakesTheOuterRingHotter) {
+  for (const auto& row : table4) {
+    Case fit = p1_condition(row[0], row[1]);
+    Case traditional = fit;
+    traditional.thermal.penetration_from_fit = false;
+    traditional.thermal.penetration_rate = 1.0;
+    const Results a = run_case(fit), b = run_case(traditional);
+    const int outer = P1Nodes::outer_ring;
+    ASSERT_NEAR(a.thermal->times_s.back(), 3.0 * 3600.0, 1e-6);
+    for (std::size_t k = 1; k < a.thermal->times_s.size(); ++k)
+      EXPECT_GT(a.thermal->T_degC[k][outer], b.thermal->T_degC[k][outer]) << "t = " << a.thermal->times_s[k];
+  }
+}
+
+// CVODE BDF and RK4 (P1's own method) agree within 0.05 K over 2 h on every node.
+TEST(ValidationP1Network, CvodeAndRk4Agree) {
+  Case c = p1_condition(3821, 2598);
+  c.thermal.duration_s = 7200.0;
+  c.thermal.output_interval_s = 300.0;
+  Case rk = c;
+  rk.thermal.method = TransientMethod::rk4;
+  rk.thermal.rk4_step_s = 0.5;
+  const Results a = run_case(c), b = run_case(rk);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.thermal->times_s.size(); ++k)
+    for (std::size_t i = 0; i < a.thermal->names.size(); ++i)
+      worst = std::max(worst, std::abs(a.thermal->T_degC[k][i] - b.thermal->T_degC[k][i]));
+  EXPECT_LT(worst, 0.05);
+  RecordProperty("max_difference_K", std::to_string(worst));
+}
+
+// Steady network: energy balance to 1e-9 (sources = heat to ambient through every path).
+TEST(ValidationP1Network, SteadyEnergyBalance) {
+  Case c = p1_condition(3821, 2598);
+  c.thermal.transient = false;
+  const Results r = run_case(c);
+  EXPECT_LT(r.thermal->energy_imbalance_relative, 1e-9);
+}
