@@ -82,6 +82,28 @@ void BM_SweepP0Thousand(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepP0Thousand)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// P1's oil-circuit network: steady solve, and one simulated hour of the transient with CVODE and with RK4 (1 s).
+void p1_network_benchmark(benchmark::State& state, bool transient, rbsim::TransientMethod method) {
+  rbsim::Case c = load("examples/p1_split_inner_ring.toml");
+  const rbsim::Results base = rbsim::run_case([&] {
+    rbsim::Case q = c;
+    q.analyses = {"losses"};
+    return q;
+  }());
+  c.thermal.transient = transient;
+  c.thermal.duration_s = 3600.0;
+  c.thermal.output_interval_s = 3600.0;
+  c.thermal.method = method;
+  for (auto _ : state) {
+    auto r = rbsim::run_thermal(c, base.losses.front());
+    benchmark::DoNotOptimize(r.T_degC.back().back());
+  }
+}
+BENCHMARK_CAPTURE(p1_network_benchmark, steady, false, rbsim::TransientMethod::cvode_bdf)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(p1_network_benchmark, one_hour_cvode, true, rbsim::TransientMethod::cvode_bdf)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(p1_network_benchmark, one_hour_rk4_1s, true, rbsim::TransientMethod::rk4)->Unit(benchmark::kMicrosecond);
+
 } // namespace
 
 BENCHMARK_MAIN();
