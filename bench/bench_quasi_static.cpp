@@ -99,10 +99,12 @@ void p1_network_benchmark(benchmark::State& state, bool transient, rbsim::Transi
     benchmark::DoNotOptimize(r.T_degC.back().back());
   }
 }
-BENCHMARK_CAPTURE(p1_network_benchmark, steady, false, rbsim::TransientMethod::cvode_bdf)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(p1_network_benchmark, steady, false, rbsim::TransientMethod::cvode_bdf)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(p1_network_benchmark, one_hour_cvode, true, rbsim::TransientMethod::cvode_bdf)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(p1_network_benchmark, one_hour_rk4_1s, true, rbsim::TransientMethod::rk4)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(p1_network_benchmark, one_hour_rk4_1s, true, rbsim::TransientMethod::rk4)
+    ->Unit(benchmark::kMicrosecond);
 
 } // namespace
 

@@ -21,8 +21,9 @@ const double table4[5][2] = {{3123, 2611}, {3399, 2611}, {3821, 2598}, {4105, 25
 
 // Eq. 32 at the test point: delta(16000, 9.3) = 0.7272 (minus signs restored, MODELS.md).
 TEST(ValidationP1Network, PenetrationRateAtTheTestPoint) {
-  EXPECT_NEAR(p1_penetration_rate(16000.0, 9.3), 0.6193 - 3.83e-5 * 16000 + 0.0712 * 9.3 + 8.825e-10 * 16000 * 16000 -
-                                                     0.004 * 9.3 * 9.3 + 1.2e-6 * 16000 * 9.3,
+  EXPECT_NEAR(p1_penetration_rate(16000.0, 9.3),
+              0.6193 - 3.83e-5 * 16000 + 0.0712 * 9.3 + 8.825e-10 * 16000 * 16000 - 0.004 * 9.3 * 9.3 +
+                  1.2e-6 * 16000 * 9.3,
               1e-12);
   EXPECT_GT(p1_penetration_rate(16000.0, 9.3), 0.0);
   EXPECT_LT(p1_penetration_rate(16000.0, 9.3), 1.0);

@@ -121,7 +121,8 @@ TEST(HarrisSix, DifferentialSlidingRollingLinesAtHeathcotePosition) {
 // P1 eq. 13 as a check: H = 1.05e-4 n M (n in r/min, M in N mm) is the power of the friction torque; the constant
 // is 2 pi / 60 x 1e-3 = 1.0472e-4 rounded (0.27 %).
 TEST(HarrisSix, TotalHeatIsTorqueTimesSpeed) {
-  const Case c = test::example_case("p1_split_inner_ring");
+  Case c = test::example_case("p1_split_inner_ring");
+  c.analyses = {"losses"};
   const Results r = run_case(c);
   const LossReport& h = r.losses.front();
   ASSERT_EQ(h.model, "harris_six");

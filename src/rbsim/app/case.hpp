@@ -27,6 +27,9 @@ struct ThermalOptions {
   double penetration_rate = 1.0;
   P1Resistances resistances;
   P1Capacities capacities;
+  bool coupling = false;              ///< re-evaluate mechanics and losses at the current temperatures
+  double coupling_tolerance_K = 0.01; ///< steady fixed point: stop when no node changes more than this
+  int coupling_max_iterations = 50;
 };
 
 struct Case {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "rbsim/core/errors.hpp"
 #include "rbsim/losses/losses.hpp"
 
 #include <cmath>
@@ -32,27 +33,34 @@ Results run_case(const Case& c) {
   return r;
 }
 
+namespace {
+/// P1 splits the bearing's total heat into H_i and H_e; heat not located at a contact (cage, drag) is shared in
+/// proportion to the contact heats.
+void p1_heat_split(const LossReport& losses, double* Hi, double* He) {
+  double inner = 0.0, outer = 0.0;
+  for (double w : losses.element_inner_W) inner += w;
+  for (double w : losses.element_outer_W) outer += w;
+  const double located = inner + outer;
+  *Hi = located > 0.0 ? inner * losses.total_W / located : 0.5 * losses.total_W;
+  *He = located > 0.0 ? outer * losses.total_W / located : 0.5 * losses.total_W;
+}
+
+double relative_rpm(const Case& c) {
+  return std::abs(c.operating.inner_speed_rad_s - c.operating.outer_speed_rad_s) * 60.0 /
+         (2.0 * 3.14159265358979323846);
+}
+} // namespace
+
 ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double* penetration_rate) {
   const ThermalOptions& t = c.thermal;
   P1NetworkInputs in;
   in.R = t.resistances;
   in.C = t.capacities;
-  const double T0 = t.initial_K;
-  in.C.tank = c.lubricant.density_kg_per_m3(T0) * c.lubricant.specific_heat_J_per_kgK * t.tank_volume_m3;
+  in.C.tank = c.lubricant.density_kg_per_m3(t.initial_K) * c.lubricant.specific_heat_J_per_kgK * t.tank_volume_m3;
   in.ambient_K = t.ambient_K;
-  const double n_rpm =
-      std::abs(c.operating.inner_speed_rad_s - c.operating.outer_speed_rad_s) * 60.0 / (2.0 * 3.14159265358979323846);
   in.penetration_rate =
-      t.penetration_from_fit ? p1_penetration_rate(n_rpm, t.oil_flow_m3_per_s * 60000.0) : t.penetration_rate;
-  // P1 splits the bearing's total heat into H_i and H_e; heat not located at a contact (cage, drag) is shared in
-  // proportion to the contact heats.
-  double Hi = 0.0, He = 0.0;
-  for (double w : losses.element_inner_W) Hi += w;
-  for (double w : losses.element_outer_W) He += w;
-  const double located = Hi + He;
-  const double scale = located > 0.0 ? losses.total_W / located : 0.0;
-  in.inner_heat_W = located > 0.0 ? Hi * scale : 0.5 * losses.total_W;
-  in.outer_heat_W = located > 0.0 ? He * scale : 0.5 * losses.total_W;
+      t.penetration_from_fit ? p1_penetration_rate(relative_rpm(c), t.oil_flow_m3_per_s * 60000.0) : t.penetration_rate;
+  p1_heat_split(losses, &in.inner_heat_W, &in.outer_heat_W);
   if (penetration_rate != nullptr) *penetration_rate = in.penetration_rate;
   return p1_network(in);
 }
@@ -61,13 +69,21 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   const ThermalOptions& t = c.thermal;
   ThermalRunResult out;
   ThermalNetwork net = build_p1_network(c, losses, &out.penetration_rate);
-  out.inner_heat_W = 2.0 * net.nodes()[P1Nodes::inner_ring].source_W;
-  out.outer_heat_W = 2.0 * net.nodes()[P1Nodes::outer_ring].source_W;
   out.transient = t.transient;
   for (const ThermalNode& node : net.nodes()) out.names.push_back(node.name);
   out.names.push_back("oil_outlet");
   const double capacity_rate =
       c.lubricant.density_kg_per_m3(t.initial_K) * c.lubricant.specific_heat_J_per_kgK * t.oil_flow_m3_per_s;
+  using N = P1Nodes;
+  // Coupling: mechanics and losses at the current ring, ball and oil-inlet temperatures.
+  const auto recouple = [&](double time, const std::vector<double>& T, ThermalNetwork& network, double change) {
+    const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K);
+    const MechanicsAndLosses ml = mechanics_and_losses(hot);
+    double Hi = 0.0, He = 0.0;
+    p1_heat_split(ml.losses, &Hi, &He);
+    set_p1_heat(network, Hi, He);
+    out.coupling.push_back({time, ml.losses.total_W, change, hot.bearing.radial_clearance_m, T[N::tank] - 273.15});
+  };
   const auto record = [&](double time, const std::vector<double>& T) {
     out.times_s.push_back(time);
     std::vector<double> row;
@@ -75,9 +91,47 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
     row.push_back(p1_oil_outlet_K(net, T, capacity_rate) - 273.15);
     out.T_degC.push_back(std::move(row));
     out.oil_heat_W.push_back(p1_oil_heat_W(net, T));
+    out.inner_heat_W = 2.0 * net.nodes()[N::inner_ring].source_W;
+    out.outer_heat_W = 2.0 * net.nodes()[N::outer_ring].source_W;
   };
   if (!t.transient) {
-    const SteadyResult s = solve_steady(net);
+    SteadyResult s = solve_steady(net);
+    if (t.coupling) {
+      // Fixed point with Irons-Tuck (Aitken) relaxation on the node temperatures.
+      std::vector<double> x = s.T_K, r_prev;
+      double omega = 1.0;
+      for (int it = 1; it <= t.coupling_max_iterations; ++it) {
+        recouple(it, x, net, 0.0);
+        s = solve_steady(net);
+        std::vector<double> r(x.size());
+        double change = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          r[i] = s.T_K[i] - x[i];
+          change = std::max(change, std::abs(r[i]));
+        }
+        out.coupling.back().max_change_K = change;
+        if (change < t.coupling_tolerance_K) {
+          x = s.T_K;
+          break;
+        }
+        if (it == t.coupling_max_iterations)
+          throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
+                            " iterations (last temperature change " + std::to_string(change) + " K)");
+        if (!r_prev.empty()) {
+          double num = 0.0, den = 0.0;
+          for (std::size_t i = 0; i < r.size(); ++i) {
+            const double dr = r[i] - r_prev[i];
+            num += r_prev[i] * dr;
+            den += dr * dr;
+          }
+          if (den > 0.0) omega = std::clamp(-omega * num / den, 0.05, 1.5);
+        }
+        for (std::size_t i = 0; i < x.size(); ++i) x[i] += omega * r[i];
+        r_prev = std::move(r);
+      }
+      s.T_K = x;
+      s.energy_imbalance_relative = solve_steady(net).energy_imbalance_relative;
+    }
     out.energy_imbalance_relative = s.energy_imbalance_relative;
     record(0.0, s.T_K);
     return out;
@@ -88,11 +142,31 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   TransientOptions o;
   o.method = t.method;
   o.rk4_step_s = t.rk4_step_s;
+  if (t.coupling)
+    o.update = [&](double time, const std::vector<double>& T, ThermalNetwork& network) {
+      recouple(time, T, network, 0.0);
+    };
   std::vector<double> T0(net.size(), t.initial_K);
-  T0[P1Nodes::ambient] = t.ambient_K;
-  const TransientResult tr = solve_transient(net, T0, times, o);
+  T0[N::ambient] = t.ambient_K;
+  // The integrator works on its own copy of the network; `net` mirrors its heat for the oil-outlet report.
+  TransientOptions recorded = o;
+  std::vector<double> inner_heat, outer_heat;
+  if (o.update)
+    recorded.update = [&](double time, const std::vector<double>& T, ThermalNetwork& network) {
+      o.update(time, T, network);
+      inner_heat.push_back(network.nodes()[N::inner_ring].source_W);
+      outer_heat.push_back(network.nodes()[N::outer_ring].source_W);
+    };
+  const TransientResult tr = solve_transient(net, T0, times, recorded);
   out.steps = tr.steps;
-  for (std::size_t k = 0; k < tr.times_s.size(); ++k) record(tr.times_s[k], tr.T_K[k]);
+  for (std::size_t k = 0; k < tr.times_s.size(); ++k) {
+    if (k < inner_heat.size()) {
+      net.nodes()[N::inner_ring].source_W = inner_heat[k];
+      net.nodes()[N::outer_ring].source_W = outer_heat[k];
+      net.nodes()[N::balls].source_W = inner_heat[k] + outer_heat[k];
+    }
+    record(tr.times_s[k], tr.T_K[k]);
+  }
   return out;
 }
 

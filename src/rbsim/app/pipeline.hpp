@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "rbsim/app/case.hpp"
+#include "rbsim/coupling/coupling.hpp"
 #include "rbsim/losses/loss_report.hpp"
 #include "rbsim/thermal/network.hpp"
 
@@ -19,7 +20,8 @@ struct ThermalRunResult {
   double inner_heat_W = 0.0, outer_heat_W = 0.0; ///< H_i, H_e fed to the network
   bool transient = true;
   long steps = 0;
-  double energy_imbalance_relative = 0.0; ///< steady runs
+  double energy_imbalance_relative = 0.0;  ///< steady runs
+  std::vector<CouplingIteration> coupling; ///< each re-evaluation of mechanics and losses (coupled runs)
 };
 
 struct Results {

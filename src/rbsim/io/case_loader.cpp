@@ -325,6 +325,17 @@ ThermalOptions read_thermal(TableReader& t) {
     throw InputError(t.key_path("output_interval"), t.shown("output_interval") + " gives more than 1e6 output times");
   o.method =
       t.choice("method", {"cvode", "rk4"}, "cvode") == "cvode" ? TransientMethod::cvode_bdf : TransientMethod::rk4;
+  o.coupling = t.boolean_or("coupling", false);
+  o.coupling_tolerance_K = t.quantity_or("coupling_tolerance", d::temperature, o.coupling_tolerance_K);
+  TableReader::require_positive(t.key_path("coupling_tolerance"), o.coupling_tolerance_K,
+                                t.shown("coupling_tolerance"));
+  if (o.coupling_tolerance_K > 10.0)
+    throw InputError(t.key_path("coupling_tolerance"),
+                     t.shown("coupling_tolerance") + " is a temperature difference: give it in K");
+  o.coupling_max_iterations = static_cast<int>(t.integer_or("coupling_max_iterations", 50));
+  if (o.coupling_max_iterations < 1 || o.coupling_max_iterations > 1000)
+    throw InputError(t.key_path("coupling_max_iterations"),
+                     t.shown("coupling_max_iterations") + " must lie in [1, 1000]");
   o.rk4_step_s = t.quantity_or("rk4_step", d::time, o.rk4_step_s);
   TableReader::require_positive(t.key_path("rk4_step"), o.rk4_step_s, t.shown("rk4_step"));
   o.ambient_K = t.quantity("ambient_temperature", d::temperature);

@@ -127,6 +127,16 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
     else
       th["energy_imbalance_relative"] = t.energy_imbalance_relative;
     j["thermal"] = std::move(th);
+    if (!t.coupling.empty()) {
+      nlohmann::json its = nlohmann::json::array();
+      for (const CouplingIteration& k : t.coupling)
+        its.push_back({{t.transient ? "time_s" : "iteration", k.time_s},
+                       {"power_W", k.power_W},
+                       {"max_temperature_change_K", k.max_change_K},
+                       {"clearance_m", k.clearance_m},
+                       {"oil_temperature_degC", k.oil_temperature_degC}});
+      j["coupling"] = {{"iterations", std::move(its)}};
+    }
   }
   if (!r.losses.empty()) {
     nlohmann::json l = loss_json(r.losses.front());

@@ -1,0 +1,43 @@
+#include "rbsim/coupling/coupling.hpp"
+
+#include <sstream>
+
+#include "rbsim/core/errors.hpp"
+#include "rbsim/losses/losses.hpp"
+
+namespace rbsim {
+
+double thermal_clearance_reduction_m(const BearingGeometry& g, double dTi, double dTb, double dTe) {
+  const double Di = g.inner_raceway_diameter_m(), De = g.outer_raceway_diameter_m(), D = g.element_diameter_m;
+  const double si = g.ring_material.thermal_expansion_per_K, sb = g.element_material.thermal_expansion_per_K;
+  return si * dTi * Di + 2.0 * sb * dTb * D - si * dTe * De;
+}
+
+Case case_at_temperatures(const Case& base, double Ti, double Tb, double Te, double T_oil, double T_asm) {
+  Case c = base;
+  c.operating.lubricant_temperature_K = T_oil;
+  const double dI = thermal_clearance_reduction_m(c.bearing, Ti - T_asm, Tb - T_asm, Te - T_asm);
+  if (c.bearing.type != BearingType::angular_contact_ball) c.bearing.radial_clearance_m -= dI;
+  try {
+    check_assembly(c.bearing, c.options);
+  } catch (const InputError&) {
+    std::ostringstream os;
+    os.precision(4);
+    os << "thermo-mechanical coupling diverged: the thermal clearance reduction " << dI * 1e6
+       << " um closes the clearance beyond the static limit (inner ring " << Ti - 273.15 << " degC, balls "
+       << Tb - 273.15 << " degC, outer ring " << Te - 273.15 << " degC)";
+    throw ModelError(os.str());
+  }
+  return c;
+}
+
+MechanicsAndLosses mechanics_and_losses(const Case& c) {
+  MechanicsAndLosses out{solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options), {}};
+  const LossContext ctx{c.bearing, c.lubricant, c.operating, out.state, c.losses};
+  const std::string model =
+      c.losses.models.empty() ? applicable_loss_models(c.bearing, c.losses).front() : c.losses.models.front();
+  out.losses = evaluate_losses(model, ctx);
+  return out;
+}
+
+} // namespace rbsim

@@ -1,0 +1,37 @@
+#pragma once
+// Thermo-mechanical coupling of the stages (docs/theory/coupling.md): temperatures -> lubricant viscosity and thermal
+// clearance change -> quasi-static mechanics -> losses -> network. Coupling is a loop over the stages, not a code path
+// inside them.
+#include <vector>
+
+#include "rbsim/app/case.hpp"
+#include "rbsim/losses/loss_report.hpp"
+#include "rbsim/mechanics/quasi_static.hpp"
+
+namespace rbsim {
+
+struct CouplingIteration {
+  double time_s = 0.0;  ///< transient: time of the update; steady: iteration index
+  double power_W = 0.0; ///< losses at this update
+  double max_change_K = 0.0;
+  double clearance_m = 0.0; ///< operating diametral clearance used
+  double oil_temperature_degC = 0.0;
+};
+
+/// Thermal reduction of the diametral clearance (P1 eq. 7-10, MODELS.md P1 item 1):
+/// dI = sigma_i dT_i D_i + 2 sigma_b dT_b D - sigma_e dT_e D_e, temperatures relative to the assembly temperature.
+double thermal_clearance_reduction_m(const BearingGeometry& g, double dT_inner_K, double dT_balls_K, double dT_outer_K);
+
+/// The case at the given node temperatures: lubricant at the oil-inlet temperature, clearance reduced by dI.
+/// Throws ModelError (with the temperatures) if the clearance closes beyond what the bearing can take.
+Case case_at_temperatures(const Case& base, double T_inner_K, double T_balls_K, double T_outer_K, double T_oil_K,
+                          double T_assembly_K);
+
+/// Quasi-static state and primary losses of a case.
+struct MechanicsAndLosses {
+  QuasiStaticResult state;
+  LossReport losses;
+};
+MechanicsAndLosses mechanics_and_losses(const Case& c);
+
+} // namespace rbsim
