@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/losses/losses.hpp"
 

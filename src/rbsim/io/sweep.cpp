@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "rbsim/app/pipeline.hpp"
+#include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/units.hpp"
 #include "rbsim/io/case_loader.hpp"
@@ -64,7 +65,7 @@ std::map<std::string, double> main_outputs(const Results& r) {
     o["quasi_static.max_outer_pressure_Pa"] = q.max_outer_pressure_Pa;
     o["quasi_static.radial_displacement_m"] = q.radial_displacement_m;
     o["quasi_static.axial_displacement_m"] = q.axial_displacement_m;
-    o["quasi_static.cage_speed_rpm"] = q.cage_speed_rad_s * 60.0 / (2.0 * 3.14159265358979323846);
+    o["quasi_static.cage_speed_rpm"] = q.cage_speed_rad_s / constants::rpm_to_rad_per_s;
     double film = std::numeric_limits<double>::infinity();
     for (const ElementReport& e : q.elements)
       for (const ContactReport* k : {&e.inner, &e.outer})
@@ -77,6 +78,9 @@ std::map<std::string, double> main_outputs(const Results& r) {
     o["losses.torque_Nm"] = l.torque_Nm;
     for (const auto& [k, v] : l.by_source_W) o["losses.by_source_W." + k] = v;
   }
+  if (r.thermal)
+    for (std::size_t i = 0; i < r.thermal->names.size(); ++i)
+      o["thermal.temperatures_degC." + r.thermal->names[i]] = r.thermal->T_degC.back()[i];
   return o;
 }
 
