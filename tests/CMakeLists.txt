@@ -14,7 +14,8 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp
             verification/test_thermal_network.cpp verification/test_coupling.cpp)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
-            validation/test_p0_losses.cpp validation/test_p1_network.cpp)
+            validation/test_p0_losses.cpp validation/test_p1_network.cpp
+            validation/test_p2_network.cpp)
 
 add_test(NAME validation.hamrock_209_independent
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/hamrock_209.py $<TARGET_FILE:rbsim_cli>)

@@ -7,11 +7,13 @@
 using namespace rbsim;
 
 TEST(Correlations, ClosedForms) {
-  EXPECT_NEAR(ring_conduction_resistance(0.185, 0.1646, 25.9, 0.035), std::log(0.185 / 0.1646) / (2 * M_PI * 25.9 * 0.035), 1e-15);
+  EXPECT_NEAR(ring_conduction_resistance(0.185, 0.1646, 25.9, 0.035),
+              std::log(0.185 / 0.1646) / (2 * M_PI * 25.9 * 0.035), 1e-15);
   EXPECT_NEAR(parallel_resistance(0.2, 0.3), 0.12, 1e-15);
   EXPECT_NEAR(tank_resistance(100.0, 0.002, 50.0, 10.0, 2.0), (0.01 + 4e-5 + 0.1) / 2.0, 1e-15);
   const double Rp = pipe_resistance(0.02, 0.016, 50.0, 3.0, 500.0, 10.0);
-  EXPECT_NEAR(Rp, std::log(1.25) / (2 * M_PI * 150.0) + 1 / (500 * M_PI * 0.016 * 3) + 1 / (10 * M_PI * 0.02 * 3), 1e-15);
+  EXPECT_NEAR(Rp, std::log(1.25) / (2 * M_PI * 150.0) + 1 / (500 * M_PI * 0.016 * 3) + 1 / (10 * M_PI * 0.02 * 3),
+              1e-15);
   EXPECT_NEAR(radiation_coefficient(1.0, 300.0, 300.0), 4 * 5.670374419e-8 * 300 * 300 * 300, 1e-12);
 }
 

@@ -18,7 +18,8 @@ TEST(Coupling, ThermalClearanceReduction) {
   EXPECT_NEAR(thermal_clearance_reduction_m(g, 0.0, 0.0, 10.0), -s * 10.0 * g.outer_raceway_diameter_m(), 1e-15);
   // Uniform heating of a bearing of one material: d_o - d_i - 2D = P_d, so the clearance grows by s dT P_d.
   const double uniform = thermal_clearance_reduction_m(g, 10.0, 10.0, 10.0);
-  EXPECT_NEAR(uniform, s * 10.0 * (g.inner_raceway_diameter_m() + 2.0 * g.element_diameter_m - g.outer_raceway_diameter_m()),
+  EXPECT_NEAR(uniform,
+              s * 10.0 * (g.inner_raceway_diameter_m() + 2.0 * g.element_diameter_m - g.outer_raceway_diameter_m()),
               1e-15);
 }
 

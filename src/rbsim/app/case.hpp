@@ -7,6 +7,7 @@
 #include "rbsim/losses/loss_options.hpp"
 #include "rbsim/lubricant/lubricant.hpp"
 #include "rbsim/mechanics/quasi_static.hpp"
+#include "rbsim/thermal/bearing_network.hpp"
 #include "rbsim/thermal/p1_network.hpp"
 
 namespace rbsim {
@@ -27,7 +28,9 @@ struct ThermalOptions {
   double penetration_rate = 1.0;
   P1Resistances resistances;
   P1Capacities capacities;
-  bool coupling = false;              ///< re-evaluate mechanics and losses at the current temperatures
+  BearingNetworkInputs bearing_network; ///< network = "bearing_housing"
+  bool coupling = false;                ///< re-evaluate mechanics and losses at the current temperatures
+  bool aitken = true; ///< steady coupling: Irons-Tuck acceleration (false: plain fixed point, as P2 iterates)
   double coupling_tolerance_K = 0.01; ///< steady fixed point: stop when no node changes more than this
   int coupling_max_iterations = 50;
 };

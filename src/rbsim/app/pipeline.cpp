@@ -6,6 +6,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/losses/losses.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rbsim {
@@ -66,8 +67,76 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
   return p1_network(in);
 }
 
+namespace {
+/// Generic bearing + housing network, steady; coupled as P2 iterates: losses at the current mean bearing temperature
+/// (rings and elements averaged, P2 sec. 3) and thermal clearance, until no node changes by the tolerance.
+ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_losses) {
+  const ThermalOptions& t = c.thermal;
+  ThermalRunResult out;
+  out.transient = false;
+  using N = BearingNodes;
+  MechanicsAndLosses ml{solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options), first_losses};
+  std::vector<double> x, r_prev;
+  double omega = 1.0;
+  std::vector<std::string> warnings;
+  ThermalNetwork net;
+  for (int it = 1; it <= t.coupling_max_iterations; ++it) {
+    BearingNetworkInputs in = t.bearing_network;
+    in.ring_width_m = std::max(c.bearing.element_length_m, c.bearing.element_diameter_m);
+    in.shaft_speed_rad_s = c.operating.inner_speed_rad_s;
+    p1_heat_split(ml.losses, &in.inner_heat_W, &in.outer_heat_W);
+    net = bearing_network(c.bearing, ml.state, in, &warnings);
+    const SteadyResult s = solve_steady(net);
+    out.energy_imbalance_relative = s.energy_imbalance_relative;
+    double change = 0.0;
+    std::vector<double> r(s.T_K.size(), 0.0);
+    if (!x.empty())
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        r[i] = s.T_K[i] - x[i];
+        change = std::max(change, std::abs(r[i]));
+      }
+    out.coupling.push_back({static_cast<double>(it), ml.losses.total_W, x.empty() ? 0.0 : change,
+                            c.bearing.radial_clearance_m, c.operating.lubricant_temperature_K - 273.15});
+    const bool converged = !x.empty() && change < t.coupling_tolerance_K;
+    if (x.empty() || !t.aitken || r_prev.empty()) {
+      x = s.T_K;
+    } else {
+      double num = 0.0, den = 0.0;
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        num += r_prev[i] * (r[i] - r_prev[i]);
+        den += (r[i] - r_prev[i]) * (r[i] - r_prev[i]);
+      }
+      if (den > 0.0) omega = std::clamp(-omega * num / den, 0.05, 1.5);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += omega * r[i];
+    }
+    if (!x.empty() && change > 0.0) r_prev = r;
+    if (!t.coupling || converged) {
+      x = s.T_K;
+      break;
+    }
+    if (it == t.coupling_max_iterations)
+      throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
+                        " iterations (last temperature change " + std::to_string(change) + " K)");
+    const double T_mean = (x[N::inner_ring] + x[N::elements] + x[N::outer_ring]) / 3.0;
+    const Case hot = case_at_temperatures(c, x[N::inner_ring], x[N::elements], x[N::outer_ring], T_mean, t.initial_K);
+    ml = mechanics_and_losses(hot);
+    out.coupling.back().clearance_m = hot.bearing.radial_clearance_m;
+  }
+  for (const ThermalNode& node : net.nodes()) out.names.push_back(node.name);
+  out.times_s.push_back(0.0);
+  std::vector<double> row;
+  for (double T : x) row.push_back(T - 273.15);
+  out.T_degC.push_back(row);
+  out.oil_heat_W.push_back(0.0);
+  out.inner_heat_W = 2.0 * net.nodes()[N::inner_ring].source_W;
+  out.outer_heat_W = 2.0 * net.nodes()[N::outer_ring].source_W;
+  return out;
+}
+} // namespace
+
 ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   const ThermalOptions& t = c.thermal;
+  if (t.network == "bearing_housing") return run_bearing_network(c, losses);
   ThermalRunResult out;
   ThermalNetwork net = build_p1_network(c, losses, &out.penetration_rate);
   out.transient = t.transient;
@@ -125,7 +194,7 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
             num += r_prev[i] * dr;
             den += dr * dr;
           }
-          if (den > 0.0) omega = std::clamp(-omega * num / den, 0.05, 1.5);
+          if (den > 0.0 && t.aitken) omega = std::clamp(-omega * num / den, 0.05, 1.5);
         }
         for (std::size_t i = 0; i < x.size(); ++i) x[i] += omega * r[i];
         r_prev = std::move(r);

@@ -315,7 +315,7 @@ LossOptions read_losses(TableReader& l) {
 
 ThermalOptions read_thermal(TableReader& t) {
   ThermalOptions o;
-  o.network = t.required_choice("network", {"p1_oil_circuit"});
+  o.network = t.required_choice("network", {"p1_oil_circuit", "bearing_housing"});
   o.transient = t.choice("mode", {"transient", "steady"}, "transient") == "transient";
   o.duration_s = t.quantity_or("duration", d::time, o.duration_s);
   TableReader::require_positive(t.key_path("duration"), o.duration_s, t.shown("duration"));
@@ -326,6 +326,7 @@ ThermalOptions read_thermal(TableReader& t) {
   o.method =
       t.choice("method", {"cvode", "rk4"}, "cvode") == "cvode" ? TransientMethod::cvode_bdf : TransientMethod::rk4;
   o.coupling = t.boolean_or("coupling", false);
+  o.aitken = t.choice("coupling_acceleration", {"aitken", "none"}, "aitken") == "aitken";
   o.coupling_tolerance_K = t.quantity_or("coupling_tolerance", d::temperature, o.coupling_tolerance_K);
   TableReader::require_positive(t.key_path("coupling_tolerance"), o.coupling_tolerance_K,
                                 t.shown("coupling_tolerance"));
@@ -340,6 +341,39 @@ ThermalOptions read_thermal(TableReader& t) {
   TableReader::require_positive(t.key_path("rk4_step"), o.rk4_step_s, t.shown("rk4_step"));
   o.ambient_K = t.quantity("ambient_temperature", d::temperature);
   o.initial_K = t.quantity_or("initial_temperature", d::temperature, o.ambient_K);
+  if (o.network == "bearing_housing") {
+    if (o.transient)
+      throw InputError(t.key_path("mode"), "the bearing_housing network has no heat capacities: use \"steady\"");
+    BearingNetworkInputs& b = o.bearing_network;
+    b.ambient_K = o.ambient_K;
+    b.bearings = static_cast<int>(t.integer_or("bearings", 1));
+    if (b.bearings < 1 || b.bearings > 8)
+      throw InputError(t.key_path("bearings"), t.shown("bearings") + " must lie in [1, 8]");
+    TableReader h = t.table("housing");
+    b.housing_outer_diameter_m = h.quantity("outer_diameter", d::length);
+    b.housing_width_m = h.quantity("width", d::length);
+    TableReader::require_positive(h.key_path("width"), b.housing_width_m, h.shown("width"));
+    b.housing_conductivity = h.quantity_or("conductivity", d::thermal_conductivity, 50.0);
+    TableReader::require_positive(h.key_path("conductivity"), b.housing_conductivity, h.shown("conductivity"));
+    b.housing_emissivity = h.number_or("emissivity", 0.81);
+    if (!(b.housing_emissivity >= 0.0 && b.housing_emissivity <= 1.0))
+      throw InputError(h.key_path("emissivity"), h.shown("emissivity") + " must lie in [0, 1]");
+    h.finish();
+    if (t.has("shaft")) {
+      TableReader s = t.table("shaft");
+      b.shaft_diameter_m = s.quantity("diameter", d::length);
+      TableReader::require_positive(s.key_path("diameter"), b.shaft_diameter_m, s.shown("diameter"));
+      b.shaft_exposed_length_m = s.quantity_or("exposed_length", d::length, 0.0);
+      TableReader::require_non_negative(s.key_path("exposed_length"), b.shaft_exposed_length_m,
+                                        s.shown("exposed_length"));
+      b.shaft_to_ambient_resistance_K_per_W = s.quantity_or("to_ambient_resistance", d::thermal_resistance, 0.0);
+      TableReader::require_non_negative(s.key_path("to_ambient_resistance"), b.shaft_to_ambient_resistance_K_per_W,
+                                        s.shown("to_ambient_resistance"));
+      s.finish();
+    }
+    t.finish();
+    return o;
+  }
   o.oil_flow_m3_per_s = t.quantity("oil_flow", d::volume_flow);
   TableReader::require_positive(t.key_path("oil_flow"), o.oil_flow_m3_per_s, t.shown("oil_flow"));
   o.tank_volume_m3 = t.quantity("tank_volume", d::volume);

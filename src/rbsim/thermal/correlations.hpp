@@ -31,9 +31,9 @@ CorrelationResult flat_plate_laminar(double velocity_m_s, double length_m, doubl
                                      double prandtl);
 
 /// P2 Table 1 natural convection. Ra = g beta dT L^3 Pr / nu^2 at the film temperature.
-CorrelationResult vertical_plate(double rayleigh, double prandtl);          ///< Nu (laminar, Ra < 1e9)
-CorrelationResult horizontal_plate_hot_up(double rayleigh);                ///< Nu = 0.54 Ra^0.25
-CorrelationResult horizontal_plate_hot_down(double rayleigh);              ///< Nu = 0.27 Ra^0.25
+CorrelationResult vertical_plate(double rayleigh, double prandtl); ///< Nu (laminar, Ra < 1e9)
+CorrelationResult horizontal_plate_hot_up(double rayleigh);        ///< Nu = 0.54 Ra^0.25
+CorrelationResult horizontal_plate_hot_down(double rayleigh);      ///< Nu = 0.27 Ra^0.25
 /// P2: rotating cylinder, Nu = 0.11 [(0.5 Re^2 + Gr) Pr]^0.35 (mixed convection) and Nu = 0.33 Re^0.5.
 CorrelationResult rotating_cylinder_mixed(double reynolds, double grashof, double prandtl);
 CorrelationResult rotating_cylinder(double reynolds);
