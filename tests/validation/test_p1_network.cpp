@@ -34,6 +34,7 @@ TEST(ValidationP1Network, PenetrationRateAtTheTestPoint) {
 TEST(ValidationP1Network, CorrectedNetworkMakesTheOuterRingHotter) {
   for (const auto& row : table4) {
     Case fit = p1_condition(row[0], row[1]);
+    fit.thermal.output_interval_s = 300.0; // coupling updates every 5 min keep the ten 3 h runs quick
     Case traditional = fit;
     traditional.thermal.penetration_from_fit = false;
     traditional.thermal.penetration_rate = 1.0;
