@@ -54,7 +54,7 @@ double differential_sliding_power(const TractionModel& traction, TractionState s
   };
   // Net tangential force is increasing in y_r: zero at the free-rolling position (Heathcote: 0.347 a for Coulomb).
   double lo = 0.0, hi = a;
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 40; ++it) { // 2^-40 a: far below the quadrature error
     const double mid = 0.5 * (lo + hi);
     if ((force(mid) < 0.0) == (omega_roll > 0.0))
       lo = mid;
