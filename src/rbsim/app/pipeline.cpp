@@ -130,6 +130,9 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   out.oil_heat_W.push_back(0.0);
   out.inner_heat_W = 2.0 * net.nodes()[N::inner_ring].source_W;
   out.outer_heat_W = 2.0 * net.nodes()[N::outer_ring].source_W;
+  std::sort(warnings.begin(), warnings.end());
+  warnings.erase(std::unique(warnings.begin(), warnings.end()), warnings.end());
+  out.warnings = std::move(warnings);
   return out;
 }
 } // namespace

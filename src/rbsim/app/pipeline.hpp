@@ -22,6 +22,7 @@ struct ThermalRunResult {
   long steps = 0;
   double energy_imbalance_relative = 0.0;  ///< steady runs
   std::vector<CouplingIteration> coupling; ///< each re-evaluation of mechanics and losses (coupled runs)
+  std::vector<std::string> warnings;       ///< correlations used outside their validity range
 };
 
 struct Results {

@@ -122,6 +122,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
     th["penetration_rate"] = t.penetration_rate;
     th["heat_W"] = {{"inner", t.inner_heat_W}, {"outer", t.outer_heat_W}};
     th["oil_heat_W"] = t.oil_heat_W.back();
+    if (!t.warnings.empty()) th["warnings"] = t.warnings;
     if (t.transient)
       th["integrator_steps"] = t.steps;
     else

@@ -68,7 +68,6 @@ ThermalNetwork bearing_network(const BearingGeometry& g, const QuasiStaticResult
   const int surface = net.add_node({"housing_surface", 0.0, std::nullopt, 0.0});
   net.add_resistance(N::housing, surface, R_wall, "housing wall");
   const double Ta = in.ambient_K;
-  std::vector<std::string>* warn = warnings;
   net.add_temperature_dependent(
       surface, N::ambient,
       [=](double Ts, double Tamb) {
@@ -90,7 +89,7 @@ ThermalNetwork bearing_network(const BearingGeometry& g, const QuasiStaticResult
                                    (2.0 * air.kinematic_viscosity),
                                1.0);
     const CorrelationResult c = rotating_cylinder(Re);
-    if (!c.warning.empty() && warn != nullptr) warn->push_back(c.warning);
+    if (!c.warning.empty() && warnings != nullptr) warnings->push_back(c.warning);
     const double h = c.value * air.conductivity / in.shaft_diameter_m;
     net.add_conductance(N::shaft, N::ambient, h * constants::pi * in.shaft_diameter_m * in.shaft_exposed_length_m,
                         "shaft convection");
