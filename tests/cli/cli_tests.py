@@ -121,7 +121,14 @@ with tempfile.TemporaryDirectory() as tmp:
         "unknown linear solver": ("\nrelative_tolerance = 1e-5", "\nlinear_solver = \"lu\"\nrelative_tolerance = 1e-5",
                                   "dynamics.linear_solver"),
     }
+    p3 = (examples / "p3_nu232.toml").read_text()
+    bad_cases_p3 = {
+        # The dynamics models needle and caged ball bearings: heat from the dynamics of a CRB is refused up front.
+        "heat from the dynamics of a CRB": ('network = "bearing"\n', 'network = "bearing"\nheat_model = "dynamics"\n',
+                                            "bearing.type"),
+    }
     cases = [(base, label, spec) for label, spec in bad_cases.items()]
+    cases += [(p3, label, spec) for label, spec in bad_cases_p3.items()]
     cases += [(dyn, label, spec) for label, spec in bad_cases_dyn.items()]
     cases += [(p0, label, spec) for label, spec in bad_cases_p0.items()]
     for text, label, (old, new, key) in cases:

@@ -329,3 +329,34 @@ TEST(NeedleDynamics, SettleModeStopsWhenTheBlocksAgree) {
   ASSERT_EQ(unsettled.warnings.size(), 1u);
   EXPECT_NE(unsettled.warnings[0].find("did not settle"), std::string::npos);
 }
+
+// The averaged dynamics as the thermal network's heat ([thermal] heat_model = "dynamics"): the window's report books
+// every watt once (sources, surfaces and the total agree; the per-contact heats are the located part), it equals the
+// four sources of the dynamics output, and the coupling's first iteration takes exactly that power.
+TEST(NeedleDynamics, AveragedHeatFeedsTheThermalNetwork) {
+  const Case c = test::example_case("p0_needle_dynamics_thermal");
+  const Results r = run_case(c);
+  ASSERT_TRUE(r.dynamics && r.thermal);
+  const DynamicsSample& w = r.dynamics->average;
+  const LossReport& heat = w.heat;
+  double sources = 0.0, surfaces = 0.0, located = 0.0;
+  for (const auto& [k, v] : heat.by_source_W) sources += v;
+  for (const auto& [k, v] : heat.by_surface_W) surfaces += v;
+  for (std::size_t j = 0; j < heat.element_inner_W.size(); ++j)
+    located += heat.element_inner_W[j] + heat.element_outer_W[j];
+  EXPECT_NEAR(sources / heat.total_W, 1.0, 1e-12);
+  EXPECT_NEAR(surfaces / heat.total_W, 1.0, 1e-12);
+  // Not located at a raceway contact: the drag (into the oil) and the needle-needle sliding.
+  EXPECT_NEAR((located + w.oil_drag_W + w.needle_needle_power_W) / heat.total_W, 1.0, 1e-9);
+  EXPECT_NEAR(heat.by_source_W.at("differential_sliding"), w.raceway_sliding_power_W, 1e-12);
+  EXPECT_NEAR(heat.by_source_W.at("needle_needle_sliding"), w.needle_needle_power_W, 1e-12);
+  EXPECT_NEAR(heat.total_W, w.hysteresis_W + w.oil_drag_W + w.raceway_sliding_power_W + w.needle_needle_power_W, 1e-9);
+  ASSERT_FALSE(r.thermal->coupling.empty());
+  EXPECT_NEAR(r.thermal->coupling.front().power_W / heat.total_W, 1.0, 1e-12);
+  // Each further iteration re-ran the dynamics at the new temperatures: the power changes, the network converged.
+  ASSERT_GE(r.thermal->coupling.size(), 2u);
+  EXPECT_NE(r.thermal->coupling[1].power_W, r.thermal->coupling[0].power_W);
+  EXPECT_LT(r.thermal->coupling.back().max_change_K, c.thermal.coupling_tolerance_K);
+  const std::vector<double>& T = r.thermal->T_degC.front();
+  EXPECT_GT(*std::max_element(T.begin(), T.end()), 40.5); // ambient and oil at 40 degC
+}

@@ -35,8 +35,7 @@ ContactReport contact_report(const BallDynamicsSnapshot::ContactState& s) {
 
 /// Harris's six components on the sampled state: the quasi-static result carries the dynamic contact loads, angles,
 /// ellipses, films, speeds and spins, the ball speeds relative to the cage and the cage speed.
-std::map<std::string, double> harris_six_on(const Case& c, QuasiStaticResult state, const BallDynamicsSnapshot& s,
-                                            const double* y) {
+LossReport harris_six_on(const Case& c, QuasiStaticResult state, const BallDynamicsSnapshot& s, const double* y) {
   for (std::size_t j = 0; j < state.elements.size(); ++j) {
     const BallDynamicsSnapshot::Ball& b = s.balls[j];
     ElementReport& e = state.elements[j];
@@ -50,7 +49,7 @@ std::map<std::string, double> harris_six_on(const Case& c, QuasiStaticResult sta
     e.orbital_speed_rad_s = b.orbit_speed_rad_s;
   }
   state.cage_speed_rad_s = s.cage_speed_rad_s;
-  return harris_six_losses(LossContext{c.bearing, c.lubricant, c.operating, state, c.losses}).by_source_W;
+  return harris_six_losses(LossContext{c.bearing, c.lubricant, c.operating, state, c.losses});
 }
 
 BallDynamicsSample sample_state(const Case& c, const QuasiStaticResult& q, const double* y,
@@ -83,7 +82,7 @@ BallDynamicsSample sample_state(const Case& c, const QuasiStaticResult& q, const
   a.pocket_W = s.pocket_power_W;
   a.land_W = s.land_power_W;
   a.drag_W = s.drag_power_W;
-  a.harris_six_W = harris_six_on(c, q, s, y);
+  a.heat = harris_six_on(c, q, s, y);
   a.whirl_radius_m = std::hypot(a.cage_centre_y_m, a.cage_centre_z_m);
   return a;
 }
@@ -110,7 +109,7 @@ BallDynamicsSample window_average(const std::vector<BallDynamicsSample>& samples
           std::pair{&avg.mean_inner_load_N, s.mean_inner_load_N},
           std::pair{&avg.mean_outer_load_N, s.mean_outer_load_N}})
       *sum += value / n;
-    for (const auto& [source, W] : s.harris_six_W) avg.harris_six_W[source] += W / n;
+    avg.heat.accumulate(s.heat, 1.0 / n);
     if (k > from) {
       // Whirl: the turning of the cage centre between samples (the shorter way round).
       const BallDynamicsSample& p = samples[k - 1];
@@ -125,11 +124,7 @@ BallDynamicsSample window_average(const std::vector<BallDynamicsSample>& samples
   return avg;
 }
 
-double total_heat_W(const BallDynamicsSample& a) {
-  double h = 0.0;
-  for (const auto& [source, W] : a.harris_six_W) h += W;
-  return h;
-}
+double total_heat_W(const BallDynamicsSample& a) { return a.heat.total_W; }
 
 } // namespace
 

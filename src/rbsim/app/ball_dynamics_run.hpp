@@ -9,6 +9,7 @@
 
 #include "rbsim/app/case.hpp"
 #include "rbsim/dynamics/stiff_integrator.hpp"
+#include "rbsim/losses/loss_report.hpp"
 
 namespace rbsim {
 
@@ -20,9 +21,11 @@ struct BallDynamicsSample {
   double mean_inner_load_N = 0.0, mean_outer_load_N = 0.0; ///< over the balls (inner: both halves summed)
   double max_pocket_force_N = 0.0, drive_torque_Nm = 0.0;
   double raceway_sliding_W = 0.0, spin_W = 0.0, pocket_W = 0.0, land_W = 0.0, drag_W = 0.0; ///< contact powers
-  std::map<std::string, double> harris_six_W; ///< source -> W on this state
-  double whirl_radius_m = 0.0;                ///< averages: mean |cage centre|
-  double whirl_speed_rad_s = 0.0;             ///< averages: mean turning rate of the cage centre
+  /// Harris's six components on this state (averages: the window mean), by source, surface and contact: the heat the
+  /// thermal network takes with `[thermal] heat_model = "dynamics"`.
+  LossReport heat;
+  double whirl_radius_m = 0.0;    ///< averages: mean |cage centre|
+  double whirl_speed_rad_s = 0.0; ///< averages: mean turning rate of the cage centre
 };
 
 struct BallDynamicsRun {

@@ -48,9 +48,23 @@ DynamicsSample sample_state(const Case& c, const QuasiStaticResult& q, const dou
     e.outer.entrainment_speed_m_s = snap.outer_entrainment_m_s[j];
   }
   state.cage_speed_rad_s = s.mean_orbit_speed_rad_s;
-  const LossReport local = p0_needle_losses(LossContext{c.bearing, c.lubricant, c.operating, state, c.losses});
-  s.hysteresis_W = local.by_source_W.at("elastic_hysteresis");
-  s.oil_drag_W = local.by_source_W.at("oil_drag");
+  s.heat = p0_needle_losses(LossContext{c.bearing, c.lubricant, c.operating, state, c.losses});
+  s.hysteresis_W = s.heat.by_source_W.at("elastic_hysteresis");
+  s.oil_drag_W = s.heat.by_source_W.at("oil_drag");
+  // The two sliding sources the quasi-static state lacks (eq. 16 and 18), from the dynamics: raceway sliding heat
+  // shared 1:1 by raceway and needle as P0 does, needle-needle sliding into the needles.
+  s.heat.model = "p0_needle (dynamics)";
+  s.heat.warnings.clear();
+  for (std::size_t j = 0; j < snap.inner_sliding_power_W.size(); ++j) {
+    const double Pi = snap.inner_sliding_power_W[j], Po = snap.outer_sliding_power_W[j];
+    s.heat.add("differential_sliding", Surface::inner_raceway, 0.5 * Pi);
+    s.heat.add("differential_sliding", Surface::outer_raceway, 0.5 * Po);
+    s.heat.add("differential_sliding", Surface::rolling_elements, 0.5 * (Pi + Po));
+    s.heat.element_inner_W[j] += Pi;
+    s.heat.element_outer_W[j] += Po;
+  }
+  s.heat.add("needle_needle_sliding", Surface::rolling_elements, snap.needle_needle_power_W);
+  s.heat.finish(std::abs(c.operating.outer_speed_rad_s - c.operating.inner_speed_rad_s));
   return s;
 }
 
@@ -71,6 +85,7 @@ DynamicsSample window_average(const std::vector<DynamicsSample>& samples, std::s
     avg.needle_needle_power_W += s.needle_needle_power_W;
     avg.hysteresis_W += s.hysteresis_W;
     avg.oil_drag_W += s.oil_drag_W;
+    avg.heat.accumulate(s.heat, 1.0 / static_cast<double>(to - from));
   }
   const double n = static_cast<double>(to - from);
   if (n > 0.0)

@@ -47,11 +47,27 @@ Results run_case(const Case& input) {
   }
   if (wants("thermal")) {
     const std::string heat = heat_model_name(c);
-    const auto it =
-        std::find_if(r.losses.begin(), r.losses.end(), [&](const LossReport& l) { return l.model == heat; });
-    r.thermal = run_thermal(c, it != r.losses.end() ? *it : r.losses.front());
+    if (heat == "dynamics") {
+      // The first heat is the dynamics' window average (this run's, when it is also an analysis).
+      const LossReport first = r.dynamics        ? r.dynamics->average.heat
+                               : r.ball_dynamics ? r.ball_dynamics->average.heat
+                                                 : heat_source(c).losses;
+      r.thermal = run_thermal(c, first);
+    } else {
+      const auto it =
+          std::find_if(r.losses.begin(), r.losses.end(), [&](const LossReport& l) { return l.model == heat; });
+      r.thermal = run_thermal(c, it != r.losses.end() ? *it : r.losses.front());
+    }
   }
   return r;
+}
+
+MechanicsAndLosses heat_source(const Case& c) {
+  if (heat_model_name(c) != "dynamics") return mechanics_and_losses(c);
+  // The averaged dynamics as the mechanics provider: the network's geometry still takes the quasi-static state.
+  MechanicsAndLosses out{solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options), {}};
+  out.losses = is_ball(c.bearing.type) ? run_ball_dynamics(c).average.heat : run_dynamics(c).average.heat;
+  return out;
 }
 
 namespace {
@@ -158,7 +174,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
                         " iterations (last temperature change " + std::to_string(change) + " K)");
     const double T_mean = (x[N::inner_ring] + x[N::elements] + x[N::outer_ring]) / 3.0;
     const Case hot = case_at_temperatures(c, x[N::inner_ring], x[N::elements], x[N::outer_ring], T_mean, t.initial_K);
-    ml = mechanics_and_losses(hot);
+    ml = heat_source(hot);
     out.coupling.back().clearance_m = hot.bearing.radial_clearance_m;
   }
   for (const ThermalNode& node : net.nodes()) out.names.push_back(node.name);
@@ -192,7 +208,7 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   // Coupling: mechanics and losses at the current ring, ball and oil-inlet temperatures.
   const auto recouple = [&](double time, const std::vector<double>& T, ThermalNetwork& network, double change) {
     const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K);
-    const MechanicsAndLosses ml = mechanics_and_losses(hot);
+    const MechanicsAndLosses ml = heat_source(hot);
     double Hi = 0.0, He = 0.0;
     p1_heat_split(ml.losses, &Hi, &He);
     set_p1_heat(network, Hi, He);

@@ -48,6 +48,11 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
 /// The thermal stage on the losses of one model (constant heat: the coupling loop is a later stage).
 ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 
+/// The heat the thermal network takes at a case's temperatures (the coupling's mechanics provider): the quasi-static
+/// state with the losses of `[thermal] heat_model`, or with heat_model = "dynamics" the window average of the
+/// dynamics (P0's four sources, or Harris's six components on the ball-bearing dynamics).
+MechanicsAndLosses heat_source(const Case& c);
+
 /// Every applicable loss model on the case's operating point (rbsim compare-losses).
 std::vector<LossReport> compare_losses(const Case& c);
 

@@ -250,7 +250,8 @@ bool NeedleDynamicsModel::rhs(double /*t*/, const double* y, double* ydot) {
       fy += c.load * ny + c.traction * ty;
       torque += -half * c.traction;
       if (record_ != nullptr) {
-        record_->raceway_sliding_power_W += std::abs(c.traction * c.sliding);
+        record_->inner_sliding_power_W[j] = std::abs(c.traction * c.sliding);
+        record_->raceway_sliding_power_W += record_->inner_sliding_power_W[j];
         record_->inner_load_N[j] = c.load;
         record_->inner_film_m[j] = c.film_min;
         record_->inner_sliding_m_s[j] = c.sliding;
@@ -270,7 +271,8 @@ bool NeedleDynamicsModel::rhs(double /*t*/, const double* y, double* ydot) {
       ring_fy += oc.fy;
       drive += oc.c.traction * r_o_; // torque the drive supplies to keep the ring at speed
       if (record_ != nullptr) {
-        record_->raceway_sliding_power_W += std::abs(oc.c.traction * oc.c.sliding);
+        record_->outer_sliding_power_W[j] = std::abs(oc.c.traction * oc.c.sliding);
+        record_->raceway_sliding_power_W += record_->outer_sliding_power_W[j];
         record_->outer_load_N[j] = oc.c.load;
         record_->outer_film_m[j] = oc.c.film_min;
         record_->outer_sliding_m_s[j] = oc.c.sliding;
@@ -389,9 +391,10 @@ std::vector<double> NeedleDynamicsModel::initial_state(const QuasiStaticResult& 
 
 void NeedleDynamicsModel::snapshot(const double* y, NeedleDynamicsSnapshot& out) {
   const int Z = layout_.needles;
-  for (auto* v : {&out.inner_load_N, &out.outer_load_N, &out.inner_film_m, &out.outer_film_m,
-                  &out.needle_needle_force_N, &out.orbit_speed_rad_s, &out.spin_rad_s, &out.inner_sliding_m_s,
-                  &out.outer_sliding_m_s, &out.inner_entrainment_m_s, &out.outer_entrainment_m_s})
+  for (auto* v :
+       {&out.inner_load_N, &out.outer_load_N, &out.inner_film_m, &out.outer_film_m, &out.needle_needle_force_N,
+        &out.orbit_speed_rad_s, &out.spin_rad_s, &out.inner_sliding_m_s, &out.outer_sliding_m_s,
+        &out.inner_entrainment_m_s, &out.outer_entrainment_m_s, &out.inner_sliding_power_W, &out.outer_sliding_power_W})
     v->assign(Z, 0.0);
   std::vector<double> ydot(layout_.size());
   out.raceway_sliding_power_W = out.needle_needle_power_W = 0.0;

@@ -51,6 +51,7 @@ struct NeedleDynamicsSnapshot {
   std::vector<double> inner_film_m, outer_film_m; ///< minimum EHL film of each contact
   std::vector<double> orbit_speed_rad_s, spin_rad_s, inner_sliding_m_s, outer_sliding_m_s;
   std::vector<double> inner_entrainment_m_s, outer_entrainment_m_s; ///< mean surface speed relative to the contact
+  std::vector<double> inner_sliding_power_W, outer_sliding_power_W; ///< |F_t v_s| of each raceway contact
   double ring_force_x_N = 0.0, ring_force_y_N = 0.0, drive_torque_Nm = 0.0;
   double raceway_sliding_power_W = 0.0; ///< sum |F_t v_s| over the raceway contacts (P0 eq. 16)
   double needle_needle_power_W = 0.0;   ///< sum mu F |v_rel| over the needle-needle contacts (P0 eq. 18)

@@ -17,7 +17,7 @@ nlohmann::json ball_dynamics_json(const Case& c, const BallDynamicsRun& d) {
   const BallDynamicsSample& a = d.average;
   nlohmann::json heat = nlohmann::json::object();
   double total = 0.0;
-  for (const auto& [source, W] : a.harris_six_W) {
+  for (const auto& [source, W] : a.heat.by_source_W) {
     heat[source] = W;
     total += W;
   }
@@ -45,6 +45,7 @@ nlohmann::json ball_dynamics_json(const Case& c, const BallDynamicsRun& d) {
         {"ring_displacement_m", {a.ring_x_m, a.ring_y_m, a.ring_z_m}},
         {"heat_W", heat},
         {"total_heat_W", total},
+        {"heat_by_surface_W", a.heat.by_surface_W},
         {"contact_powers_W",
          {{"raceway_sliding", a.raceway_sliding_W},
           {"spin", a.spin_W},
@@ -65,7 +66,7 @@ std::string ball_dynamics_history_csv(const BallDynamicsRun& d) {
         "max_inner_load_N,max_outer_load_N,min_inner_film_m,min_outer_film_m,max_pocket_force_N,drive_torque_Nm,"
         "raceway_sliding_W,spin_W,pocket_W,land_W,drag_W";
   if (!d.samples.empty())
-    for (const auto& [source, W] : d.samples.front().harris_six_W) os << ",harris_" << source << "_W";
+    for (const auto& [source, W] : d.samples.front().heat.by_source_W) os << ",harris_" << source << "_W";
   os << "\n";
   for (const BallDynamicsSample& s : d.samples) {
     os << s.time_s << "," << rpm(s.cage_speed_rad_s) << "," << s.cage_centre_y_m << "," << s.cage_centre_z_m << ","
@@ -73,7 +74,7 @@ std::string ball_dynamics_history_csv(const BallDynamicsRun& d) {
        << "," << s.max_outer_load_N << "," << s.min_inner_film_m << "," << s.min_outer_film_m << ","
        << s.max_pocket_force_N << "," << s.drive_torque_Nm << "," << s.raceway_sliding_W << "," << s.spin_W << ","
        << s.pocket_W << "," << s.land_W << "," << s.drag_W;
-    for (const auto& [source, W] : s.harris_six_W) os << "," << W;
+    for (const auto& [source, W] : s.heat.by_source_W) os << "," << W;
     os << "\n";
   }
   return os.str();
@@ -82,7 +83,7 @@ std::string ball_dynamics_history_csv(const BallDynamicsRun& d) {
 std::string ball_dynamics_console(const BallDynamicsRun& d) {
   const BallDynamicsSample& a = d.average;
   double total = 0.0;
-  for (const auto& [source, W] : a.harris_six_W) total += W;
+  for (const auto& [source, W] : a.heat.by_source_W) total += W;
   std::string out = fmt::format(
       "dynamics ({:.4f} s simulated, {} steps; window from {:.4f} s): cage {:.1f} rpm (epicyclic {:.1f}, "
       "quasi-static {:.1f}), whirl radius {:.1f} um, max contact force inner/outer {:.1f} / {:.1f} N, max pocket "
@@ -90,7 +91,7 @@ std::string ball_dynamics_console(const BallDynamicsRun& d) {
       d.samples.empty() ? 0.0 : d.samples.back().time_s, d.stats.steps, d.window_start_s, rpm(a.cage_speed_rad_s),
       rpm(d.epicyclic_cage_speed_rad_s), rpm(d.quasi_static_cage_speed_rad_s), a.whirl_radius_m * 1e6,
       a.max_inner_load_N, a.max_outer_load_N, a.max_pocket_force_N, total);
-  for (const auto& [source, W] : a.harris_six_W) out += fmt::format("  {}: {:.2f} W\n", source, W);
+  for (const auto& [source, W] : a.heat.by_source_W) out += fmt::format("  {}: {:.2f} W\n", source, W);
   if (d.settle_mode)
     out += fmt::format("  window {} after {} blocks\n", d.settled ? "settled" : "NOT settled", d.block_heat_W.size());
   for (const std::string& w : d.warnings) out += "  warning: " + w + "\n";

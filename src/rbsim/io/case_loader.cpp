@@ -564,18 +564,23 @@ Case build_case(const toml::table& root) {
   if (load_from_shaft && !wants_slip)
     throw InputError("slip.shaft", "the shaft loads feed the slip analysis only: add \"slip\" to case.analyses");
   const bool wants_dynamics = std::find(c.analyses.begin(), c.analyses.end(), "dynamics") != c.analyses.end();
+  // The dynamics run for its own results or as the heat source of the thermal network.
+  const bool heat_from_dynamics = c.thermal.heat_model == "dynamics";
   if (top.has("dynamics")) {
     TableReader dy = top.table("dynamics");
     c.dynamics = read_dynamics_section(dy, c.bearing);
-  } else if (wants_dynamics && c.bearing.type != BearingType::needle_full_complement) {
-    throw InputError("bearing.type", "the dynamics analysis models full-complement needle bearings in this version");
+  } else if (wants_dynamics || heat_from_dynamics) {
+    const toml::table none;
+    TableReader dy(none, "dynamics");
+    c.dynamics = read_dynamics_section(dy, c.bearing); // defaults; checks the bearing type and the cage
   }
   const bool wants_thermal = std::find(c.analyses.begin(), c.analyses.end(), "thermal") != c.analyses.end();
   if (wants_thermal && !top.has("thermal"))
     throw InputError("thermal", "the thermal analysis needs a [thermal] section");
-  if (!c.thermal.heat_model.empty() &&
+  if (!c.thermal.heat_model.empty() && !heat_from_dynamics &&
       std::find(c.losses.models.begin(), c.losses.models.end(), c.thermal.heat_model) == c.losses.models.end())
-    throw InputError("thermal.heat_model", "\"" + c.thermal.heat_model + "\" is not one of the [losses] models");
+    throw InputError("thermal.heat_model",
+                     "\"" + c.thermal.heat_model + "\" is neither one of the [losses] models nor \"dynamics\"");
   if (!c.losses.traction) c.losses.traction = std::make_shared<EyringLimitingShearTraction>(5e6, 0.08);
   if (top.has("study")) top.accept("study"); // read by io/study.cpp (rbsim run of a study case)
   top.finish();

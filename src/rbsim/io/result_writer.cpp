@@ -209,7 +209,9 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                         {{"differential_sliding", a.raceway_sliding_power_W},
                          {"needle_needle_sliding", a.needle_needle_power_W},
                          {"elastic_hysteresis", a.hysteresis_W},
-                         {"oil_drag", a.oil_drag_W}}}}},
+                         {"oil_drag", a.oil_drag_W}}},
+                       {"total_heat_W", a.heat.total_W},
+                       {"heat_by_surface_W", a.heat.by_surface_W}}},
                      {"integrator", integrator_json(d.stats)}};
     if (d.settle_mode)
       j["dynamics"]["settle"] =

@@ -24,6 +24,9 @@ struct LossReport {
   void add(const std::string& source, Surface surface, double watts);
   /// Sets torque_Nm from the relative ring speed.
   void finish(double relative_speed_rad_s);
+  /// Adds `weight` times another report (a window mean of sampled states: weight 1/n each): powers, breakdowns,
+  /// per-element heats and torque; warnings are merged without repeats.
+  void accumulate(const LossReport& other, double weight);
 };
 
 } // namespace rbsim
