@@ -33,9 +33,11 @@ struct P0Setup {
   double period_s = 0.0;
 };
 
-P0Setup p0_setup() {
+/// The P0 example; `tilt` false: the planar model (the equations bench/scipy_needle_dynamics.py re-implements).
+P0Setup p0_setup(bool tilt = true) {
   P0Setup s;
   s.c = rbsim::load_case_file(std::string(RBSIM_SOURCE_DIR) + "/examples/p0_needle_dynamics.toml");
+  s.c.dynamics.model.tilt = tilt;
   s.q = rbsim::solve_quasi_static(s.c.bearing, s.c.lubricant, s.c.operating, s.c.options);
   s.model = std::make_unique<rbsim::NeedleDynamicsModel>(s.c.bearing, s.c.lubricant, s.c.operating, s.c.losses.traction,
                                                          s.c.dynamics.model, s.c.options.film);
@@ -49,9 +51,10 @@ rbsim::StiffIntegrator make_integrator(P0Setup& s, bool sparse) {
   return rbsim::make_dynamics_integrator(*s.model, dc);
 }
 
-/// One outer-ring revolution from the quasi-static equilibrium; range(0): 1 sparse, 0 dense Newton matrix.
+/// One outer-ring revolution from the quasi-static equilibrium; range(0): 1 sparse, 0 dense Newton matrix; range(1):
+/// 1 with needle tilt (238 states, the default), 0 planar (134 states).
 void BM_P0NeedleRevolution(benchmark::State& state) {
-  P0Setup s = p0_setup();
+  P0Setup s = p0_setup(state.range(1) == 1);
   const bool sparse = state.range(0) == 1;
   rbsim::StiffIntegrator integ = make_integrator(s, sparse);
   const std::vector<double> y0 = s.model->initial_state(s.q);
@@ -65,9 +68,14 @@ void BM_P0NeedleRevolution(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(st.steps);
   state.counters["rhs"] = static_cast<double>(st.rhs_evaluations);
   state.counters["jacobians"] = static_cast<double>(st.jacobian_evaluations);
-  state.SetLabel(sparse ? "sparse KLU" : "dense LU");
+  state.SetLabel(std::string(sparse ? "sparse KLU" : "dense LU") + (state.range(1) == 1 ? ", tilt" : ", planar"));
 }
-BENCHMARK(BM_P0NeedleRevolution)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_P0NeedleRevolution)
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 /// P1 (examples/p1_ball_dynamics.toml, condition 3, 16 000 rpm): one inner-ring revolution from the quasi-static
 /// equilibrium, 171 states, sparse KLU, coloured Jacobian (31 right-hand-side equivalents), rtol 1e-6.
@@ -133,7 +141,7 @@ BENCHMARK(BM_P0NeedleColouredJacobian)->Unit(benchmark::kMicrosecond);
 
 /// Writes what bench/scipy_needle_dynamics.py needs to integrate the same equations on [0, window].
 int export_case(const std::string& path, double window_revolutions) {
-  P0Setup s = p0_setup();
+  P0Setup s = p0_setup(false);
   const rbsim::NeedleDynamicsParameters p = s.model->parameters();
   const auto* eyring = dynamic_cast<const rbsim::EyringLimitingShearTraction*>(s.c.losses.traction.get());
   if (eyring == nullptr) {
@@ -167,10 +175,10 @@ int export_case(const std::string& path, double window_revolutions) {
   // States at which the two right-hand sides are compared: the equilibrium, and one with slip and a needle pair
   // pressed together by 0.5 um.
   std::vector<double> y0 = s.model->initial_state(s.q), y1 = y0, f(y0.size());
-  for (int k = 0; k < s.model->layout().needles; ++k) y1[rbsim::NeedleDynamicsLayout::needle(k) + 4] += 20.0 * k;
+  for (int k = 0; k < s.model->layout().needles; ++k) y1[s.model->layout().needle(k) + 4] += 20.0 * k;
   {
-    double* a = &y1[rbsim::NeedleDynamicsLayout::needle(0)];
-    double* b = &y1[rbsim::NeedleDynamicsLayout::needle(1)];
+    double* a = &y1[s.model->layout().needle(0)];
+    double* b = &y1[s.model->layout().needle(1)];
     const double dx = b[0] - a[0], dy = b[1] - a[1], d = std::hypot(dx, dy), want = p.needle_diameter_m - 0.5e-6;
     b[0] = a[0] + dx / d * want, b[1] = a[1] + dy / d * want, b[2] += 1e-3;
   }

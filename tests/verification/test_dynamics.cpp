@@ -6,6 +6,7 @@
 
 #include "../test_support.hpp"
 #include "rbsim/app/dynamics_run.hpp"
+#include "rbsim/app/dynamics_window.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/dynamics/needle_dynamics.hpp"
@@ -109,8 +110,13 @@ TEST(NeedleDynamics, ConservesEnergyWithoutDissipation) {
   o.needle_contact.max_damping = 0.0;
   o.needle_contact.friction = 0.0;
   o.outer_ring_free = true;
+  o.misalignment_x_rad = 1e-3; // a held ring slope does no work: tilted contacts, needle tilt and skew in play
   NeedleDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
-  const std::vector<double> y0 = m.initial_state(q); // loaded positions released: the set vibrates and orbits
+  std::vector<double> y0 = m.initial_state(q); // loaded positions released: the set vibrates and orbits
+  for (int j = 0; j < m.layout().needles; ++j) {
+    double* s = &y0[m.layout().needle(j)];
+    s[7] += 0.05 * std::sin(j), s[8] += 0.05 * std::cos(j); // tilt rates, rad/s
+  }
   const double E0 = m.energy(y0.data());
   double previous = 1.0;
   for (double rtol : {1e-6, 1e-7}) {
@@ -195,39 +201,48 @@ TEST(NeedleDynamics, RollsWithTractionAtTheEpicyclicSpeed) {
 }
 
 // The coloured finite-difference Jacobian equals the column-by-column one (with needle-needle contact active).
+// Both with the set untilted and with a misaligned ring, tilted and skewed needles.
 TEST(NeedleDynamics, ColouredJacobianAgreesWithFiniteDifferences) {
-  const Case c = p0_case();
-  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
-  NeedleDynamicsOptions o = dynamics_case_defaults();
-  NeedleDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
-  std::vector<double> y = m.initial_state(q);
-  {
-    // Press needle 1 against needle 0 by 0.5 um and give it some slip.
-    double* a = &y[NeedleDynamicsLayout::needle(0)];
-    double* b = &y[NeedleDynamicsLayout::needle(1)];
-    const double dx = b[0] - a[0], dy = b[1] - a[1], d = std::hypot(dx, dy), want = 2e-3 - 0.5e-6;
-    b[0] = a[0] + dx / d * want;
-    b[1] = a[1] + dy / d * want;
-    b[2] += 1e-3;
-    b[4] += 50.0;
+  for (bool misaligned : {false, true}) {
+    const Case c = p0_case();
+    const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+    NeedleDynamicsOptions o = dynamics_case_defaults();
+    if (misaligned) o.misalignment_y_rad = 1e-3;
+    NeedleDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
+    std::vector<double> y = m.initial_state(q);
+    if (misaligned)
+      for (int j = 0; j < m.layout().needles; ++j) {
+        double* s = &y[m.layout().needle(j)];
+        s[5] += 2e-4 * std::cos(j), s[6] += 2e-4 * std::sin(j), s[7] += 0.1 * std::sin(j), s[8] -= 0.1;
+      }
+    {
+      // Press needle 1 against needle 0 by 0.5 um and give it some slip.
+      double* a = &y[m.layout().needle(0)];
+      double* b = &y[m.layout().needle(1)];
+      const double dx = b[0] - a[0], dy = b[1] - a[1], d = std::hypot(dx, dy), want = 2e-3 - 0.5e-6;
+      b[0] = a[0] + dx / d * want;
+      b[1] = a[1] + dy / d * want;
+      b[2] += 1e-3;
+      b[4] += 50.0;
+    }
+    const int n = m.layout().size();
+    std::vector<double> f(n), J(static_cast<std::size_t>(n) * n), w1(n), w2(n), yp(n), fp(n);
+    ASSERT_TRUE(m.rhs(0.0, y.data(), f.data()));
+    ASSERT_TRUE(m.jacobian(0.0, y.data(), f.data(), J.data(), w1.data(), w2.data()));
+    const std::vector<double> scale = m.absolute_tolerances();
+    double worst = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double h = 1e-7 * std::max(std::abs(y[k]), 1e3 * scale[k]);
+      yp = y;
+      yp[k] += h;
+      ASSERT_TRUE(m.rhs(0.0, yp.data(), fp.data()));
+      double column = 0.0;
+      for (int i = 0; i < n; ++i) column = std::max(column, std::abs((fp[i] - f[i]) / h));
+      for (int i = 0; i < n; ++i)
+        worst = std::max(worst, std::abs(J[static_cast<std::size_t>(k) * n + i] - (fp[i] - f[i]) / h) / column);
+    }
+    EXPECT_LT(worst, 1e-5) << (misaligned ? "misaligned" : "aligned");
   }
-  const int n = m.layout().size();
-  std::vector<double> f(n), J(static_cast<std::size_t>(n) * n), w1(n), w2(n), yp(n), fp(n);
-  ASSERT_TRUE(m.rhs(0.0, y.data(), f.data()));
-  ASSERT_TRUE(m.jacobian(0.0, y.data(), f.data(), J.data(), w1.data(), w2.data()));
-  const std::vector<double> scale = m.absolute_tolerances();
-  double worst = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double h = 1e-7 * std::max(std::abs(y[k]), 1e3 * scale[k]);
-    yp = y;
-    yp[k] += h;
-    ASSERT_TRUE(m.rhs(0.0, yp.data(), fp.data()));
-    double column = 0.0;
-    for (int i = 0; i < n; ++i) column = std::max(column, std::abs((fp[i] - f[i]) / h));
-    for (int i = 0; i < n; ++i)
-      worst = std::max(worst, std::abs(J[static_cast<std::size_t>(k) * n + i] - (fp[i] - f[i]) / h) / column);
-  }
-  EXPECT_LT(worst, 1e-5);
 }
 
 // Every non-zero of the Jacobian (column by column differences, needle-needle contact active) lies in the pattern the
@@ -237,7 +252,11 @@ TEST(NeedleDynamics, JacobianPatternHoldsEveryNonZero) {
   const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
   NeedleDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, dynamics_case_defaults());
   std::vector<double> y = m.initial_state(q);
-  for (int j = 0; j < m.layout().needles; ++j) y[NeedleDynamicsLayout::needle(j) + 4] += 10.0 * j; // some slip
+  for (int j = 0; j < m.layout().needles; ++j) {
+    y[m.layout().needle(j) + 4] += 10.0 * j;                 // some slip
+    y[m.layout().needle(j) + 5] += 1e-4 * std::cos(0.7 * j); // and tilt
+    y[m.layout().needle(j) + 8] += 0.1 * std::sin(0.3 * j);
+  }
   const int n = m.layout().size();
   const SparsityPattern p = m.jacobian_pattern();
   ASSERT_EQ(static_cast<int>(p.column_start.size()), n + 1);
@@ -283,7 +302,7 @@ TEST(NeedleDynamics, SparseAndDenseLinearSolversAgree) {
   double worst = 0.0;
   for (int j = 0; j < m.layout().needles; ++j)
     for (int st : {0, 1}) {
-      const int k = NeedleDynamicsLayout::needle(j) + st;
+      const int k = m.layout().needle(j) + st;
       worst = std::max(worst, std::abs(ends[0][k] - ends[1][k]));
     }
   EXPECT_LT(worst, 0.02e-6);
@@ -359,4 +378,85 @@ TEST(NeedleDynamics, AveragedHeatFeedsTheThermalNetwork) {
   EXPECT_LT(r.thermal->coupling.back().max_change_K, c.thermal.coupling_tolerance_K);
   const std::vector<double>& T = r.thermal->T_degC.front();
   EXPECT_GT(*std::max_element(T.begin(), T.end()), 40.5); // ambient and oil at 40 degC
+}
+
+namespace {
+/// The P0 example over `revolutions` with the given options; returns the end state and its snapshot.
+std::vector<double> run_p0_window(const Case& c, const NeedleDynamicsOptions& o, double revolutions,
+                                  NeedleDynamicsSnapshot& snap, NeedleDynamicsModel** model_out = nullptr) {
+  static std::unique_ptr<NeedleDynamicsModel> keep;
+  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  keep =
+      std::make_unique<NeedleDynamicsModel>(c.bearing, c.lubricant, c.operating, c.losses.traction, o, c.options.film);
+  std::vector<double> y = keep->initial_state(q);
+  StiffIntegrator integ = make_dynamics_integrator(*keep, c.dynamics);
+  integ.reset(0.0, y.data());
+  integ.advance_to(revolutions * 2.0 * constants::pi / std::abs(c.operating.outer_speed_rad_s), y.data());
+  keep->snapshot(y.data(), snap);
+  if (model_out != nullptr) *model_out = keep.get();
+  return y;
+}
+} // namespace
+
+// P0's loading is symmetric about the mid-plane: the tilted model started untilted stays exactly untilted, and its
+// planar states follow the planar model's (the planar model is the symmetric subspace, docs/theory/dynamics.md).
+TEST(NeedleDynamics, TiltStaysZeroUnderSymmetricLoad) {
+  const Case c = test::example_case("p0_needle_dynamics");
+  NeedleDynamicsSnapshot tilted, planar;
+  NeedleDynamicsModel* m = nullptr;
+  NeedleDynamicsOptions o = c.dynamics.model;
+  ASSERT_TRUE(o.tilt) << "tilt is the default";
+  const std::vector<double> yt = run_p0_window(c, o, 0.1, tilted, &m);
+  const NeedleDynamicsLayout lt = m->layout();
+  double largest = 0.0;
+  for (int j = 0; j < lt.needles; ++j)
+    for (int st = 5; st < 9; ++st) largest = std::max(largest, std::abs(yt[lt.needle(j) + st]));
+  EXPECT_EQ(largest, 0.0);
+  o.tilt = false;
+  const std::vector<double> yp = run_p0_window(c, o, 0.1, planar, &m);
+  const NeedleDynamicsLayout lp = m->layout();
+  double worst = 0.0;
+  for (int j = 0; j < lt.needles; ++j)
+    for (int st : {0, 1}) worst = std::max(worst, std::abs(yt[lt.needle(j) + st] - yp[lp.needle(j) + st]));
+  EXPECT_LT(worst, 0.02e-6); // far below the ~1 um contact deflections
+  EXPECT_NEAR(*std::max_element(tilted.inner_load_N.begin(), tilted.inner_load_N.end()) /
+                  *std::max_element(planar.inner_load_N.begin(), planar.inner_load_N.end()),
+              1.0, 1e-3);
+}
+
+// A misaligned outer ring (1 mrad in the load plane): a loaded needle between two contacts of equal stiffness (the
+// Palmgren stiffness does not depend on the radius) settles at half the relative slope, each contact then carries
+// the slope gamma/2 with the load centre off the mid-plane, the slices are edge-loaded, and the held ring takes a
+// moment.
+TEST(NeedleDynamics, MisalignedRingTiltsTheNeedlesByHalf) {
+  const Case c = test::example_case("p0_needle_dynamics");
+  NeedleDynamicsOptions o = c.dynamics.model;
+  const double gamma = 1e-3, load_dir = c.operating.radial_load_angle_rad + constants::pi; // the ring moves so
+  o.misalignment_x_rad = gamma * std::cos(load_dir);
+  o.misalignment_y_rad = gamma * std::sin(load_dir);
+  NeedleDynamicsSnapshot snap;
+  NeedleDynamicsModel* m = nullptr;
+  const std::vector<double> y = run_p0_window(c, o, 0.25, snap, &m);
+  int most = 0;
+  for (int j = 0; j < m->layout().needles; ++j)
+    if (snap.inner_load_N[j] > snap.inner_load_N[most]) most = j;
+  const double* s = &y[m->layout().needle(most)];
+  const double along = (s[5] * std::cos(load_dir) + s[6] * std::sin(load_dir)) / gamma;
+  const double across = (-s[5] * std::sin(load_dir) + s[6] * std::cos(load_dir)) / gamma;
+  EXPECT_NEAR(along, 0.5, 0.05);
+  // Skew has no elastic restraint in this model (P0's assumption 2: no skew friction moment): the off-centre traction
+  // turns the needles until their neighbours stop them, so it is bounded by the set's circumferential play over the
+  // distance of the needle-needle contact points, not by the misalignment.
+  const double play =
+      constants::pi * c.bearing.pitch_diameter_m - c.bearing.element_count * c.bearing.element_diameter_m;
+  const double bound = play / (c.bearing.element_length_m / std::sqrt(3.0));
+  for (int j = 0; j < m->layout().needles; ++j) EXPECT_LT(std::abs(snap.skew_rad[j]), bound) << j;
+  EXPECT_LT(std::abs(across), bound / gamma);
+  const std::vector<double>& q = snap.inner_slice_loads_N[most];
+  ASSERT_GE(q.size(), 2u);
+  EXPECT_GT(std::max(q.front(), q.back()) / std::min(q.front(), q.back()), 1.5) << "edge loading";
+  double sum = 0.0;
+  for (double v : q) sum += v;
+  EXPECT_NEAR(sum / snap.inner_load_N[most], 1.0, 1e-9);
+  EXPECT_GT(std::hypot(snap.ring_moment_x_Nm, snap.ring_moment_y_Nm), 0.0);
 }

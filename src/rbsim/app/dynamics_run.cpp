@@ -35,15 +35,21 @@ DynamicsSample sample_state(const Case& c, const QuasiStaticResult& q, const dou
   for (double w : snap.orbit_speed_rad_s)
     s.mean_orbit_speed_rad_s += w / static_cast<double>(snap.orbit_speed_rad_s.size());
   s.drive_torque_Nm = snap.drive_torque_Nm;
+  for (std::size_t j = 0; j < snap.tilt_rad.size(); ++j) {
+    s.max_tilt_rad = std::max(s.max_tilt_rad, std::abs(snap.tilt_rad[j]));
+    s.max_skew_rad = std::max(s.max_skew_rad, std::abs(snap.skew_rad[j]));
+    for (const auto* slices : {&snap.inner_slice_loads_N[j], &snap.outer_slice_loads_N[j]})
+      for (double load : *slices) s.max_slice_load_N = std::max(s.max_slice_load_N, load);
+  }
+  s.ring_moment_Nm = std::hypot(snap.ring_moment_x_Nm, snap.ring_moment_y_Nm);
   s.raceway_sliding_power_W = snap.raceway_sliding_power_W;
   s.needle_needle_power_W = snap.needle_needle_power_W;
-  // The contact loads spread evenly over the slices (no tilt), the entrainment speeds and the mean orbit speed.
+  // The slice loads of the dynamic state (crown and tilt), the entrainment speeds and the mean orbit speed.
   QuasiStaticResult state = q;
-  const int slices = std::max(1, c.bearing.slices);
   for (std::size_t j = 0; j < state.elements.size(); ++j) {
     ElementReport& e = state.elements[j];
-    e.inner_slice_loads_N.assign(slices, snap.inner_load_N[j] / slices);
-    e.outer_slice_loads_N.assign(slices, snap.outer_load_N[j] / slices);
+    e.inner_slice_loads_N = snap.inner_slice_loads_N[j];
+    e.outer_slice_loads_N = snap.outer_slice_loads_N[j];
     e.inner.entrainment_speed_m_s = snap.inner_entrainment_m_s[j];
     e.outer.entrainment_speed_m_s = snap.outer_entrainment_m_s[j];
   }
@@ -79,6 +85,10 @@ DynamicsSample window_average(const std::vector<DynamicsSample>& samples, std::s
     if (s.min_inner_film_m > 0.0) avg.min_inner_film_m = std::min(avg.min_inner_film_m, s.min_inner_film_m);
     if (s.min_outer_film_m > 0.0) avg.min_outer_film_m = std::min(avg.min_outer_film_m, s.min_outer_film_m);
     avg.max_needle_needle_force_N = std::max(avg.max_needle_needle_force_N, s.max_needle_needle_force_N);
+    avg.max_tilt_rad = std::max(avg.max_tilt_rad, s.max_tilt_rad);
+    avg.max_skew_rad = std::max(avg.max_skew_rad, s.max_skew_rad);
+    avg.max_slice_load_N = std::max(avg.max_slice_load_N, s.max_slice_load_N);
+    avg.ring_moment_Nm += s.ring_moment_Nm;
     avg.mean_orbit_speed_rad_s += s.mean_orbit_speed_rad_s;
     avg.drive_torque_Nm += s.drive_torque_Nm;
     avg.raceway_sliding_power_W += s.raceway_sliding_power_W;
@@ -89,7 +99,7 @@ DynamicsSample window_average(const std::vector<DynamicsSample>& samples, std::s
   }
   const double n = static_cast<double>(to - from);
   if (n > 0.0)
-    for (double* v : {&avg.mean_orbit_speed_rad_s, &avg.drive_torque_Nm, &avg.raceway_sliding_power_W,
+    for (double* v : {&avg.ring_moment_Nm, &avg.mean_orbit_speed_rad_s, &avg.drive_torque_Nm, &avg.raceway_sliding_power_W,
                       &avg.needle_needle_power_W, &avg.hysteresis_W, &avg.oil_drag_W})
       *v /= n;
   if (avg.min_inner_film_m == 1.0) avg.min_inner_film_m = 0.0;

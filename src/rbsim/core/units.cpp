@@ -93,7 +93,9 @@ const std::map<std::string, Atom, std::less<>>& atoms() {
       {"h", {3600.0, time}},
       // angle
       {"rad", {1.0, angle}},
+      {"mrad", {1e-3, angle}}, // misalignments
       {"deg", {pi / 180.0, angle}},
+      {"arcmin", {pi / 10800.0, angle}},
       {"rev", {2.0 * pi, angle}},
       {"r", {2.0 * pi, angle}},
       // rotational speed

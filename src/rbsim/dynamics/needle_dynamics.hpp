@@ -1,9 +1,10 @@
 #pragma once
-// Planar time-domain dynamics of a full-complement needle (or roller) bearing with a fixed or rotating shaft and a
-// driven, radially loaded outer ring (P0 eq. 1-11; docs/theory/dynamics.md): each needle translates and spins in
-// the bearing plane, the outer ring translates; sliced Palmgren line contacts with damping, traction from a
-// TractionModel with the EHL film at each contact, needle-needle contacts by ADAMS' IMPACT law with Coulomb
-// friction (eq. 8-10). Tilt of the needles (eq. 7, last two rows) is not modelled in this version.
+// Time-domain dynamics of a full-complement needle (or roller) bearing with a fixed or rotating shaft and a driven,
+// radially loaded outer ring (P0 eq. 1-11; docs/theory/dynamics.md): each needle translates and spins in the bearing
+// plane and tilts out of it (eq. 7, all five rows), the outer ring translates and may be held misaligned; sliced
+// Palmgren line contacts with damping, traction from a TractionModel with the EHL film at each contact, acting at the
+// contact's load centre; needle-needle contacts by ADAMS' IMPACT law with Coulomb friction (eq. 8-10) at two points
+// along the needles.
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,14 +36,22 @@ struct NeedleDynamicsOptions {
   /// Shear modulus of the fluid in the contact for the elastic limit of the traction (0: viscous law only).
   double fluid_shear_modulus_Pa = 0.0;
   bool outer_ring_free = false; ///< true: no radial load and no drive (energy verification); else driven at speed
+  /// Needle tilt (eq. 7, rows 4-5): four more states per needle; false: the planar model (the symmetric subspace).
+  bool tilt = true;
+  /// Misalignment of the outer ring's axis against the shaft's: its slope (rad) along x and y of the bearing plane,
+  /// held fixed (needs `tilt`).
+  double misalignment_x_rad = 0.0, misalignment_y_rad = 0.0;
 };
 
-/// State layout: ring (x, y, u, v), then per needle (x, y, u, v, omega).
+/// State layout: ring (x, y, u, v), then per needle (x, y, u, v, omega) and with tilt (a_x, a_y, b_x, b_y): the
+/// slope a of the needle's axis (its centre line at axial position xi passes through (x, y) + xi a) and b = da/dt.
 struct NeedleDynamicsLayout {
-  static constexpr int ring = 4, per_needle = 5;
+  static constexpr int ring = 4, planar = 5, tilted = 9;
   int needles = 0;
+  int per_needle = tilted;
   [[nodiscard]] int size() const { return ring + per_needle * needles; }
-  [[nodiscard]] static int needle(int j) { return ring + per_needle * j; }
+  [[nodiscard]] int needle(int j) const { return ring + per_needle * j; }
+  [[nodiscard]] bool tilt() const { return per_needle == tilted; }
 };
 
 /// Diagnostics of one state (contact forces, films, slips), evaluated at output times.
@@ -52,9 +61,12 @@ struct NeedleDynamicsSnapshot {
   std::vector<double> orbit_speed_rad_s, spin_rad_s, inner_sliding_m_s, outer_sliding_m_s;
   std::vector<double> inner_entrainment_m_s, outer_entrainment_m_s; ///< mean surface speed relative to the contact
   std::vector<double> inner_sliding_power_W, outer_sliding_power_W; ///< |F_t v_s| of each raceway contact
+  std::vector<std::vector<double>> inner_slice_loads_N, outer_slice_loads_N; ///< per needle, per slice (damped share)
+  std::vector<double> tilt_rad, skew_rad; ///< needle axis slope towards the bearing axis and along the orbit
   double ring_force_x_N = 0.0, ring_force_y_N = 0.0, drive_torque_Nm = 0.0;
-  double raceway_sliding_power_W = 0.0; ///< sum |F_t v_s| over the raceway contacts (P0 eq. 16)
-  double needle_needle_power_W = 0.0;   ///< sum mu F |v_rel| over the needle-needle contacts (P0 eq. 18)
+  double ring_moment_x_Nm = 0.0, ring_moment_y_Nm = 0.0; ///< generalised moment on the ring's slope (misalignment)
+  double raceway_sliding_power_W = 0.0;                  ///< sum |F_t v_s| over the raceway contacts (P0 eq. 16)
+  double needle_needle_power_W = 0.0; ///< sum mu F |v_rel| over the needle-needle contacts (P0 eq. 18)
 };
 
 /// The constants the right-hand side works with (derived from geometry, lubricant and operating point), for reports
@@ -93,19 +105,38 @@ public:
   [[nodiscard]] NeedleDynamicsParameters parameters() const;
 
 private:
+  /// Sliced Palmgren contact whose slice at axial position xi has the approach `approach + xi slope - crown(xi)`.
+  struct SlicedLoad {
+    double load = 0.0;           ///< sum q_k
+    double stiffness = 0.0;      ///< dQ/d(approach)
+    double moment = 0.0;         ///< sum xi_k q_k
+    double tilt_stiffness = 0.0; ///< sum xi_k^2 dq_k/d(approach)
+  };
+  [[nodiscard]] SlicedLoad sliced_load(double approach, double slope) const;
+  /// Kinematics of a raceway contact: approach and slope with their rates, surface speeds relative to the contact
+  /// (the needle's at its centre plane, and its change per unit axial position from the tilt rate).
+  struct ContactMotion {
+    double approach = 0.0, approach_rate = 0.0, slope = 0.0, slope_rate = 0.0;
+    double u_raceway = 0.0, u_needle = 0.0, u_needle_per_xi = 0.0, Rx = 0.0;
+  };
   struct Contact {
     double load = 0.0, sliding = 0.0, entrainment = 0.0, film = 0.0, film_min = 0.0, traction = 0.0;
+    double moment = 0.0;         ///< sum xi q (elastic and damping)
+    double elastic_moment = 0.0; ///< sum xi q of the elastic slice loads (potential forces)
+    double centre = 0.0;         ///< axial position of the load centre, where the traction acts
   };
-  Contact raceway_contact(double approach, double approach_rate, double u_raceway, double u_needle, double Rx,
-                          bool compute_traction);
+  Contact raceway_contact(const ContactMotion& k, bool compute_traction);
   struct OuterContact {
     Contact c;
-    double fx = 0.0, fy = 0.0; ///< force of the needle on the ring
+    double fx = 0.0, fy = 0.0;           ///< force of the needle on the ring
+    double mx = 0.0, my = 0.0;           ///< generalised force of the needle on the ring's slope
+    double slope_x = 0.0, slope_y = 0.0; ///< generalised force of the ring on the needle's slope a
   };
   /// The outer-raceway contact of the needle with state `s` against the ring in `y`.
   bool outer_contact(const double* s, const double* y, OuterContact& out);
-  /// Palmgren load of the sliced contact at `approach` and its stiffness dQ/d(approach).
-  [[nodiscard]] double palmgren_load(double approach, double* stiffness) const;
+  /// Slice loads of a contact carrying `load` (elastic shares of the damped load), for reports.
+  void slice_loads(double approach, double slope, double load, std::vector<double>& out) const;
+  [[nodiscard]] double elastic_energy(double approach, double slope) const;
 
   BearingGeometry g_;
   NeedleDynamicsOptions o_;
@@ -116,8 +147,14 @@ private:
   double Ep_ = 0.0, slice_stiffness_ = 0.0;
   struct CrownGroup {
     double drop_m = 0.0, slices = 1.0; ///< crown drop shared by `slices` slices
+    double xi2 = 0.0;                  ///< sum of their xi^2 (tilt stiffness)
   };
   std::vector<CrownGroup> crown_;
+  std::vector<double> slice_xi_, slice_drop_; ///< every slice: axial position and crown drop
+  double tilt_inertia_ = 0.0;                 ///< about a transverse axis through the centre
+  double gx_ = 0.0, gy_ = 0.0;                ///< ring axis slope (misalignment)
+  /// Needle-needle contact points along the needles: axial position and share of the contact law.
+  std::vector<std::pair<double, double>> pair_points_;
   double eta_ = 0.0, alpha_ = 0.0, k_oil_ = 0.0;
   double shaft_speed_ = 0.0, ring_speed_ = 0.0, load_x_ = 0.0, load_y_ = 0.0;
   NeedleDynamicsSnapshot* record_ = nullptr; ///< set during snapshot()

@@ -1,5 +1,7 @@
 #include "rbsim/io/dynamics_section.hpp"
 
+#include <cmath>
+
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/units.hpp"
 
@@ -90,6 +92,19 @@ DynamicsCase read_dynamics_section(TableReader& t, const BearingGeometry& bearin
     TableReader::require_non_negative(t.key_path("fluid_shear_modulus"), m.fluid_shear_modulus_Pa,
                                       t.shown("fluid_shear_modulus"));
     m.traction = t.boolean_or("traction", true);
+    m.tilt = t.boolean_or("tilt", m.tilt);
+    const double misalignment = t.quantity_or("misalignment", d::angle, 0.0);
+    if (!(std::abs(misalignment) <= 0.01))
+      throw InputError(t.key_path("misalignment"),
+                       t.shown("misalignment") + " is outside the small-angle model's range |gamma| <= 10 mrad");
+    if (misalignment != 0.0 && !m.tilt)
+      throw InputError(t.key_path("misalignment"), "a misaligned outer ring needs the needles' tilt (tilt = true)");
+    // The ring's axis leans towards `misalignment_direction` (azimuth from the first needle, as radial_load_angle).
+    const double direction = t.quantity_or("misalignment_direction", d::angle, 0.0);
+    if (!std::isfinite(direction))
+      throw InputError(t.key_path("misalignment_direction"), t.shown("misalignment_direction") + " is not finite");
+    m.misalignment_x_rad = misalignment * std::cos(direction);
+    m.misalignment_y_rad = misalignment * std::sin(direction);
     if (t.has("needle_contact")) {
       TableReader n = t.table("needle_contact");
       NeedleContactLaw& law = m.needle_contact;

@@ -202,6 +202,10 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                        {"min_inner_film_m", a.min_inner_film_m},
                        {"min_outer_film_m", a.min_outer_film_m},
                        {"max_needle_needle_force_N", a.max_needle_needle_force_N},
+                       {"max_slice_load_N", a.max_slice_load_N},
+                       {"max_needle_tilt_rad", a.max_tilt_rad},
+                       {"max_needle_skew_rad", a.max_skew_rad},
+                       {"mean_ring_moment_Nm", a.ring_moment_Nm},
                        {"mean_orbit_speed_rpm", a.mean_orbit_speed_rad_s / constants::rpm_to_rad_per_s},
                        {"epicyclic_orbit_speed_rpm", d.epicyclic_orbit_speed_rad_s / constants::rpm_to_rad_per_s},
                        {"mean_drive_torque_Nm", a.drive_torque_Nm},
@@ -369,13 +373,14 @@ std::string dynamics_history_csv(const DynamicsRun& d) {
   os << std::setprecision(10)
      << "time_s,ring_x_m,ring_y_m,max_inner_load_N,max_outer_load_N,min_inner_film_m,min_outer_film_m,"
         "max_needle_needle_force_N,mean_orbit_speed_rpm,drive_torque_Nm,raceway_sliding_power_W,"
-        "needle_needle_power_W,hysteresis_W,oil_drag_W\n";
+        "needle_needle_power_W,hysteresis_W,oil_drag_W,max_slice_load_N,max_needle_tilt_rad,max_needle_skew_rad,"
+        "ring_moment_Nm\n";
   for (const DynamicsSample& s : d.samples)
     os << s.time_s << "," << s.ring_x_m << "," << s.ring_y_m << "," << s.max_inner_load_N << "," << s.max_outer_load_N
        << "," << s.min_inner_film_m << "," << s.min_outer_film_m << "," << s.max_needle_needle_force_N << ","
        << s.mean_orbit_speed_rad_s / constants::rpm_to_rad_per_s << "," << s.drive_torque_Nm << ","
        << s.raceway_sliding_power_W << "," << s.needle_needle_power_W << "," << s.hysteresis_W << "," << s.oil_drag_W
-       << "\n";
+       << "," << s.max_slice_load_N << "," << s.max_tilt_rad << "," << s.max_skew_rad << "," << s.ring_moment_Nm << "\n";
   return os.str();
 }
 
