@@ -33,7 +33,7 @@ struct P0Setup {
   double period_s = 0.0;
 };
 
-/// The P0 example; `tilt` false: the planar model (the equations bench/scipy_needle_dynamics.py re-implements).
+/// The P0 example; `tilt` false: the planar model.
 P0Setup p0_setup(bool tilt = true) {
   P0Setup s;
   s.c = rbsim::load_case_file(std::string(RBSIM_SOURCE_DIR) + "/examples/p0_needle_dynamics.toml");
@@ -115,8 +115,9 @@ void BM_P1BallRhs(benchmark::State& state) {
 }
 BENCHMARK(BM_P1BallRhs)->Unit(benchmark::kMicrosecond);
 
+/// range(0): 1 with tilt (238 states), 0 planar (134 states).
 void BM_P0NeedleRhs(benchmark::State& state) {
-  P0Setup s = p0_setup();
+  P0Setup s = p0_setup(state.range(0) == 1);
   const std::vector<double> y = s.model->initial_state(s.q);
   std::vector<double> f(y.size());
   for (auto _ : state) {
@@ -124,10 +125,10 @@ void BM_P0NeedleRhs(benchmark::State& state) {
     benchmark::DoNotOptimize(f.data());
   }
 }
-BENCHMARK(BM_P0NeedleRhs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_P0NeedleRhs)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void BM_P0NeedleColouredJacobian(benchmark::State& state) {
-  P0Setup s = p0_setup();
+  P0Setup s = p0_setup(state.range(0) == 1);
   const std::vector<double> y = s.model->initial_state(s.q);
   const std::size_t n = y.size();
   std::vector<double> f(n), J(n * n), w1(n), w2(n);
@@ -137,11 +138,11 @@ void BM_P0NeedleColouredJacobian(benchmark::State& state) {
     benchmark::DoNotOptimize(J.data());
   }
 }
-BENCHMARK(BM_P0NeedleColouredJacobian)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_P0NeedleColouredJacobian)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 /// Writes what bench/scipy_needle_dynamics.py needs to integrate the same equations on [0, window].
 int export_case(const std::string& path, double window_revolutions) {
-  P0Setup s = p0_setup(false);
+  P0Setup s = p0_setup(true);
   const rbsim::NeedleDynamicsParameters p = s.model->parameters();
   const auto* eyring = dynamic_cast<const rbsim::EyringLimitingShearTraction*>(s.c.losses.traction.get());
   if (eyring == nullptr) {
@@ -155,6 +156,9 @@ int export_case(const std::string& path, double window_revolutions) {
   j["r_o"] = p.outer_raceway_radius_m, j["m"] = p.needle_mass_kg, j["J"] = p.needle_inertia_kg_m2;
   j["ring_mass"] = p.ring_mass_kg, j["Ep"] = p.reduced_modulus_Pa, j["slice_stiffness"] = p.slice_stiffness_N_per_m_e;
   j["crown_groups"] = p.crown_groups;
+  j["tilt"] = p.tilt, j["tilt_inertia"] = p.tilt_inertia_kg_m2;
+  j["misalignment"] = {p.misalignment_x_rad, p.misalignment_y_rad};
+  j["slice_xi"] = p.slice_xi_m, j["slice_drop"] = p.slice_drop_m, j["pair_points"] = p.needle_pair_points;
   j["eta"] = p.viscosity_Pa_s, j["alpha"] = p.pressure_viscosity_per_Pa, j["shaft_speed"] = p.shaft_speed_rad_s;
   j["ring_speed"] = p.ring_speed_rad_s, j["load"] = {p.load_x_N, p.load_y_N};
   j["damping_ratio"] = o.contact_damping_ratio, j["fluid_shear_modulus"] = o.fluid_shear_modulus_Pa;
@@ -172,10 +176,14 @@ int export_case(const std::string& path, double window_revolutions) {
     columns.emplace_back(pattern.row_index.begin() + pattern.column_start[c],
                          pattern.row_index.begin() + pattern.column_start[c + 1]);
   j["pattern_columns"] = columns;
-  // States at which the two right-hand sides are compared: the equilibrium, and one with slip and a needle pair
-  // pressed together by 0.5 um.
+  // States at which the two right-hand sides are compared: the equilibrium, and one with slip, tilted and skewed
+  // needles and a needle pair pressed together by 0.5 um.
   std::vector<double> y0 = s.model->initial_state(s.q), y1 = y0, f(y0.size());
-  for (int k = 0; k < s.model->layout().needles; ++k) y1[s.model->layout().needle(k) + 4] += 20.0 * k;
+  for (int k = 0; k < s.model->layout().needles; ++k) {
+    double* n = &y1[s.model->layout().needle(k)];
+    n[4] += 20.0 * k;
+    if (p.tilt) n[5] += 1e-4 * std::cos(k), n[6] += 1e-4 * std::sin(k), n[7] += 0.1 * std::sin(2.0 * k), n[8] -= 0.05;
+  }
   {
     double* a = &y1[s.model->layout().needle(0)];
     double* b = &y1[s.model->layout().needle(1)];

@@ -48,17 +48,19 @@ s = json.load(open(f"{tmp}/dyn_scipy.json"))
 print()
 print("| P0 dynamics, 7000 rpm, 2580 N, rtol 1e-5 | wall time | steps | right-hand sides | Jacobians |")
 print("|---|---|---|---|---|")
-for name, label in (("BM_P0NeedleRevolution/1/iterations:3", "one revolution, sparse KLU, coloured FD Jacobian"),
-                    ("BM_P0NeedleRevolution/0/iterations:3", "one revolution, dense LU, coloured FD Jacobian")):
+for name, label in (("BM_P0NeedleRevolution/1/1/iterations:3", "one revolution, tilt (238 states, default), sparse KLU, coloured FD Jacobian"),
+                    ("BM_P0NeedleRevolution/0/1/iterations:3", "one revolution, tilt, dense LU, coloured FD Jacobian"),
+                    ("BM_P0NeedleRevolution/1/0/iterations:3", "one revolution, planar (134 states), sparse KLU")):
     b = g[name]
     print(f"| {label} | {b['real_time']:.0f} {b['time_unit']} ({1e3 / b['real_time']:.1f} rev/s) | {b['steps']:.0f} | {b['rhs']:.0f} | {b['jacobians']:.0f} |")
 b = g["BM_P1BallRevolution/iterations:3"]
 print(f"| P1 condition 3, 16 000 rpm: one inner-ring revolution, sparse KLU, rtol 1e-6 (171 states) | {b['real_time']:.0f} {b['time_unit']} ({1e3 / b['real_time']:.1f} rev/s) | {b['steps']:.0f} | {b['rhs']:.0f} | {b['jacobians']:.0f} |")
 print(f"| P1 one right-hand side (171 states) | {g['BM_P1BallRhs']['real_time']:.1f} {g['BM_P1BallRhs']['time_unit']} | | | |")
-print(f"| one right-hand side (134 states) | {g['BM_P0NeedleRhs']['real_time']:.1f} {g['BM_P0NeedleRhs']['time_unit']} | | | |")
-print(f"| one coloured Jacobian (39 right-hand sides) | {g['BM_P0NeedleColouredJacobian']['real_time']:.0f} {g['BM_P0NeedleColouredJacobian']['time_unit']} | | | |")
+for arg, label in (("1", "tilt, 238 states; Jacobian 67 right-hand sides"), ("0", "planar, 134 states; Jacobian 39")):
+    r, j = g[f"BM_P0NeedleRhs/{arg}"], g[f"BM_P0NeedleColouredJacobian/{arg}"]
+    print(f"| one right-hand side / one coloured Jacobian ({label}) | {r['real_time']:.1f} {r['time_unit']} / {j['real_time']:.0f} {j['time_unit']} | | | |")
 print()
-print(f"SciPy solve_ivp(BDF, jac_sparsity) on the same equations, {s['window_revolutions']:.2f} revolution from the "
+print(f"SciPy solve_ivp(BDF, jac_sparsity) on the same equations (with needle tilt), {s['window_revolutions']:.2f} revolution from the "
       f"equilibrium: {s['scipy_wall_s']:.2f} s ({s['scipy_steps']} steps) vs rbsim {s['rbsim_wall_s'] * 1e3:.1f} ms "
       f"({s['rbsim_steps']} steps): {s['speed_up']:.0f}x; right-hand sides agree to {s['rhs_max_relative_difference']:.1e} "
       f"(relative), end positions to {s['max_position_difference_m'] * 1e9:.2f} nm.")

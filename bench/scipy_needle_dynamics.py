@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The P0 needle-bearing equations of rbsim's NeedleDynamicsModel (docs/theory/dynamics.md), written again in NumPy
+"""The P0 needle-bearing equations of rbsim's NeedleDynamicsModel (docs/theory/dynamics.md; with needle tilt, or
+planar when the export says so), written again in NumPy
 and integrated with SciPy's solve_ivp(method="BDF") — the comparison the dynamics issue asks for.
 
 Input: the JSON that `bench_dynamics --export FILE` writes (the model's constants, the tolerances, the Jacobian's
@@ -21,17 +22,25 @@ class NeedleModel:
     def __init__(self, p):
         self.p = p
         self.Z = p["needles"]
-        self.drops = np.array([g[0] for g in p["crown_groups"]])
-        self.counts = np.array([g[1] for g in p["crown_groups"]])
+        self.xi = np.array(p["slice_xi"])
+        self.drop = np.array(p["slice_drop"])
+        self.tilt = bool(p["tilt"])
+        self.P = 9 if self.tilt else 5
         self.e = 10.0 / 9.0
 
-    def palmgren(self, a):
-        """Load and stiffness of the sliced contact for an array of approaches."""
-        d = a[:, None] - self.drops[None, :]
+    def palmgren(self, a, slope):
+        """Load, stiffness, moment sum(xi q) and tilt stiffness of the sliced contacts (arrays over contacts); slice k
+        at xi_k has the approach a + xi_k slope - drop_k."""
+        xi, drop = self.xi[None, :], self.drop[None, :]
+        d = a[:, None] + xi * slope[:, None] - drop
         pos = d > 0.0
-        root = np.where(pos, np.power(np.where(pos, d, 1.0), self.e - 1.0), 0.0) * self.counts[None, :]
+        root = np.where(pos, np.power(np.where(pos, d, 1.0), self.e - 1.0), 0.0)
         ks = self.p["slice_stiffness"]
-        return ks * np.sum(d * root, axis=1), self.e * ks * np.sum(root, axis=1)
+        q = d * root
+        # An untilted contact's moment is exactly zero (rbsim's crown-group path), not the round-off of the sum.
+        moment = np.where(slope == 0.0, 0.0, np.sum(xi * q, axis=1))
+        return (ks * np.sum(q, axis=1), self.e * ks * np.sum(root, axis=1), ks * moment,
+                self.e * ks * np.sum(xi * xi * root, axis=1))
 
     def eyring_mu(self, vv, pm, h):
         p = self.p
@@ -42,24 +51,36 @@ class NeedleModel:
         tau = np.minimum(p["tau0"] * np.arcsinh(eta * np.abs(vv) / h / p["tau0"]), p["limit"] * pm)
         return np.sign(vv) * tau / pm
 
-    def contact(self, approach, rate, u_race, u_needle, Rx):
-        """Normal load and traction of the raceway contacts (arrays over needles)."""
+    def contact(self, approach, rate, slope, slope_rate, u_race, u_needle, u_per_xi, Rx):
+        """Normal load, traction, moment (elastic + damping), elastic moment and load centre of the raceway
+        contacts (arrays over needles); the traction acts at the load centre."""
         p = self.p
-        load = np.zeros_like(approach)
-        trac = np.zeros_like(approach)
-        on = approach > 0.0
+        z = np.zeros_like(approach)
+        load, trac, moment, emoment, centre = z.copy(), z.copy(), z.copy(), z.copy(), z.copy()
+        on = approach + 0.5 * p["L"] * np.abs(slope) > 0.0
         if not np.any(on):
-            return load, trac
-        Q, k = self.palmgren(approach[on])
+            return load, trac, moment, emoment, centre
+        Q, k, M, kt = self.palmgren(approach[on], slope[on])
+        on_idx = np.flatnonzero(on)
+        good = Q > 0.0
+        on_idx, Q, k, M, kt = on_idx[good], Q[good], k[good], M[good], kt[good]
+        on = np.zeros_like(on)
+        on[on_idx] = True
         damping = 2.0 * p["damping_ratio"] * np.sqrt(k * p["m"])
+        tdamp = 2.0 * p["damping_ratio"] * np.sqrt(kt * p["tilt_inertia"]) if self.tilt else 0.0
         ld = np.maximum(0.0, Q + damping * rate[on])
         load[on] = ld
-        vs = (u_race - u_needle)[on]
-        entr = 0.5 * np.abs(u_race + u_needle)[on]
+        emoment[on] = M
+        moment[on] = M + tdamp * slope_rate[on]
+        cen = np.clip(M / Q, -0.5 * p["L"], 0.5 * p["L"])
+        centre[on] = cen
+        un = u_needle[on] + cen * u_per_xi[on]
+        vs = u_race[on] - un
+        entr = 0.5 * np.abs(u_race[on] + un)
         L, Ep = p["L"], p["Ep"]
         act = (ld > 0.0) & (vs != 0.0)
         if not np.any(act):
-            return load, trac
+            return load, trac, moment, emoment, centre
         ld, vs, entr, R = ld[act], vs[act], entr[act], Rx
         b = np.sqrt(8.0 * (ld / L) * R / (np.pi * Ep))
         U = p["eta"] * np.maximum(entr, 1e-6) / (Ep * R)
@@ -96,26 +117,34 @@ class NeedleModel:
         t = np.zeros(on.sum())
         t[act] = ke * (vs - x)
         trac[on] = t
-        return load, trac
+        return load, trac, moment, emoment, centre
 
     def rhs(self, t, y):
         p = self.p
-        Z, D, half = self.Z, p["D"], 0.5 * p["D"]
+        Z, D, half, P = self.Z, p["D"], 0.5 * p["D"], self.P
         m, J, M = p["m"], p["J"], p["ring_mass"]
         r_i, r_o = p["r_i"], p["r_o"]
         X, Y, Uring, Vring = y[0], y[1], y[2], y[3]
-        s = y[4:].reshape(Z, 5)
+        s = y[4:].reshape(Z, P)
         x, yy, u, v, w = s[:, 0], s[:, 1], s[:, 2], s[:, 3], s[:, 4]
+        zero = np.zeros(Z)
+        ax, ay, bx, by = (s[:, 5], s[:, 6], s[:, 7], s[:, 8]) if self.tilt else (zero, zero, zero, zero)
+        gx, gy = p["misalignment"]
         r = np.hypot(x, yy)
         nx, ny = x / r, yy / r
         tx, ty = -ny, nx
         vr, vt = u * nx + v * ny, u * tx + v * ty
         orbit = vt / r
-        li, ti = self.contact(r_i + half - r, -vr, (p["shaft_speed"] - orbit) * r_i, vt - w * half - orbit * r_i,
-                              0.5 * D * r_i / (r_i + half))
-        fx = li * nx + ti * tx
-        fy = li * ny + ti * ty
+        a_t = ax * tx + ay * ty
+        li, ti, mi, emi, ci = self.contact(r_i + half - r, -vr, -(ax * nx + ay * ny), -(bx * nx + by * ny),
+                                           (p["shaft_speed"] - orbit) * r_i, vt - w * half - orbit * r_i,
+                                           bx * tx + by * ty, 0.5 * D * r_i / (r_i + half))
+        tang = ti + emi * a_t / r
+        fx = li * nx + tang * tx
+        fy = li * ny + tang * ty
         torque = -half * ti
+        qax = mi * nx + ci * ti * tx
+        qay = mi * ny + ci * ti * ty
         qx, qy = x - X, yy - Y
         rho = np.hypot(qx, qy)
         mx, my = qx / rho, qy / rho
@@ -123,38 +152,58 @@ class NeedleModel:
         rel_r = (u - Uring) * mx + (v - Vring) * my
         rel_t = (u - Uring) * sx + (v - Vring) * sy
         phidot = rel_t / rho
-        lo_, to = self.contact(rho + half - r_o, rel_r, (p["ring_speed"] - phidot) * r_o, rel_t + w * half - phidot * r_o,
-                               0.5 * D * r_o / (r_o - half))
-        ofx, ofy = lo_ * mx - to * sx, lo_ * my - to * sy
+        dax, day = (ax - gx, ay - gy) if self.tilt else (zero, zero)
+        lo_, to, mo, emo, co = self.contact(rho + half - r_o, rel_r, dax * mx + day * my, bx * mx + by * my,
+                                            (p["ring_speed"] - phidot) * r_o, rel_t + w * half - phidot * r_o,
+                                            bx * sx + by * sy, 0.5 * D * r_o / (r_o - half))
+        tang_o = to - emo * (dax * sx + day * sy) / rho
+        ofx, ofy = lo_ * mx - tang_o * sx, lo_ * my - tang_o * sy
         fx, fy = fx - ofx, fy - ofy
         torque = torque + half * to
-        d = np.zeros((Z, 5))
+        qax = qax - mo * mx + co * to * sx
+        qay = qay - mo * my + co * to * sy
+        d = np.zeros((Z, P))
         d[:, 0], d[:, 1] = u, v
         d[:, 2], d[:, 3], d[:, 4] = fx / m, fy / m, torque / J
-        # Needle-needle contacts (j, j+1), IMPACT law with a cubic damping ramp and regularised Coulomb friction.
+        if self.tilt:
+            It = p["tilt_inertia"]
+            d[:, 5], d[:, 6] = bx, by
+            d[:, 7] = (qax - J * w * by) / It
+            d[:, 8] = (qay + J * w * bx) / It
+        # Needle-needle contacts (j, j+1), IMPACT law with a cubic damping ramp and regularised Coulomb friction, at
+        # the contact points along the needles.
         law = p["needle_contact"]
         b = np.roll(s, -1, axis=0)
-        ex0, ey0 = b[:, 0] - x, b[:, 1] - yy
-        dist = np.hypot(ex0, ey0)
-        overlap = D - dist
-        c = overlap > 0.0
-        if np.any(c):
+        bax, bay, bbx, bby = (b[:, 5], b[:, 6], b[:, 7], b[:, 8]) if self.tilt else (zero, zero, zero, zero)
+        for xi, share in p["pair_points"]:
+            pax, pay = x + xi * ax, yy + xi * ay
+            pbx, pby = b[:, 0] + xi * bax, b[:, 1] + xi * bay
+            vax, vay = u + xi * bx, v + xi * by
+            vbx, vby = b[:, 2] + xi * bbx, b[:, 3] + xi * bby
+            ex0, ey0 = pbx - pax, pby - pay
+            dist = np.hypot(ex0, ey0)
+            overlap = D - dist
+            c = overlap > 0.0
+            if not np.any(c):
+                continue
             ex, ey = ex0 / dist, ey0 / dist
             esx, esy = -ey, ex
-            rate = -((b[:, 2] - u) * ex + (b[:, 3] - v) * ey)
+            rate = -((vbx - vax) * ex + (vby - vay) * ey)
             sr = np.clip(overlap / law["damping_depth"], 0.0, 1.0)
             ramp = sr * sr * (3.0 - 2.0 * sr)
-            F = np.where(c, np.maximum(0.0, law["stiffness"] * np.power(np.maximum(overlap, 0.0), law["exponent"])
-                                       + law["max_damping"] * ramp * rate), 0.0)
-            slip = (u - b[:, 2]) * esx + (v - b[:, 3]) * esy + (w + b[:, 4]) * half
+            F = np.where(c, share * np.maximum(0.0, law["stiffness"] * np.power(np.maximum(overlap, 0.0), law["exponent"])
+                                               + law["max_damping"] * ramp * rate), 0.0)
+            slip = (vax - vbx) * esx + (vay - vby) * esy + (w + b[:, 4]) * half
             f = law["friction"] * F * np.tanh(slip / p["friction_regularisation"])
-            ax, ay, aw = (-F * ex - f * esx) / m, (-F * ey - f * esy) / m, -half * f / J
-            d[:, 2] += ax
-            d[:, 3] += ay
-            d[:, 4] += aw
-            d[:, 2] -= np.roll(ax, 1)
-            d[:, 3] -= np.roll(ay, 1)
-            d[:, 4] += np.roll(aw, 1)
+            Fx, Fy = -F * ex - f * esx, -F * ey - f * esy
+            aw = -half * f / J
+            d[:, 2] += Fx / m - np.roll(Fx / m, 1)
+            d[:, 3] += Fy / m - np.roll(Fy / m, 1)
+            d[:, 4] += aw + np.roll(aw, 1)
+            if self.tilt:
+                It = p["tilt_inertia"]
+                d[:, 7] += xi * Fx / It - np.roll(xi * Fx / It, 1)
+                d[:, 8] += xi * Fy / It - np.roll(xi * Fy / It, 1)
         out = np.empty_like(y)
         out[0], out[1] = Uring, Vring
         out[2] = (p["load"][0] + ofx.sum()) / M
@@ -181,7 +230,8 @@ def main():
                     atol=np.array(p["atol"]), jac_sparsity=sparsity)
     wall = time.perf_counter() - t0
     end = sol.y[:, -1]
-    pos = [k for j in range(p["needles"]) for k in (4 + 5 * j, 5 + 5 * j)]
+    P = model.P
+    pos = [k for j in range(p["needles"]) for k in (4 + P * j, 5 + P * j)]
     print(json.dumps({
         "rhs_max_relative_difference": worst,
         "scipy_success": bool(sol.success), "scipy_message": sol.message, "scipy_steps": int(sol.t.size - 1),

@@ -38,6 +38,7 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.NeedleNeedleForceWithinHalfOfTable2
                      KnownDeviationP0Dynamics.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.MinimumFilmsWithinTenPercentOfTable2
+                     KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent

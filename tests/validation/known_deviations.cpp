@@ -51,6 +51,15 @@ TEST(KnownDeviationP0Dynamics, MinimumFilmsWithinTenPercentOfTable2) {
   EXPECT_NEAR(a.min_outer_film_m / 0.39e-6, 1.0, 0.10);
 }
 
+// P0 sec. 4.3 (row 37) with the heat from the dynamics ([thermal] heat_model = "dynamics"): 65.9 degC at the test
+// condition. Deviation: the dynamics' heat is that of nearly pure rolling (rows 29-30), 1.8 W, so the network stays
+// within ~2 K of the 40 degC oil and ambient.
+TEST(KnownDeviationP0Dynamics, NetworkOnDynamicsHeatReachesTheTestTemperature) {
+  const Results r = run_case(test::example_case("p0_needle_dynamics_thermal"));
+  const std::vector<double>& T = r.thermal->T_degC.front();
+  EXPECT_NEAR(*std::max_element(T.begin(), T.end()), 65.9, 5.0);
+}
+
 // P3 sec. 4.2.1, Fig. 12 (right): outer- vs inner-ring guided NU 2232 differ by less than 0.7 % roller slip at case A.
 // Deviation: rbsim's difference is several percent. The cage-land friction (P3 eq. 34 with Petrov's pi) scales with
 // w_c d_cl^2 / delta, and P3 gives none of the land width, diameter or clearance; with the estimated rails (12 mm,

@@ -157,7 +157,8 @@ NeedleDynamicsModel::Contact NeedleDynamicsModel::raceway_contact(const ContactM
   if (!(s.load > 0.0)) return c;
   // Modal damping of the approach and of the slope: c = 2 zeta sqrt(k m), c_t = 2 zeta sqrt(k_t I).
   const double damping = 2.0 * o_.contact_damping_ratio * std::sqrt(s.stiffness * m_);
-  const double tilt_damping = 2.0 * o_.contact_damping_ratio * std::sqrt(s.tilt_stiffness * tilt_inertia_);
+  const double tilt_damping =
+      layout_.tilt() ? 2.0 * o_.contact_damping_ratio * std::sqrt(s.tilt_stiffness * tilt_inertia_) : 0.0;
   c.load = std::max(0.0, s.load + damping * k.approach_rate);
   c.elastic_moment = s.moment;
   c.moment = s.moment + tilt_damping * k.slope_rate;
@@ -549,6 +550,13 @@ NeedleDynamicsParameters NeedleDynamicsModel::parameters() const {
   NeedleDynamicsParameters p{D_, L_,   r_i_,   r_o_,         m_,          J_,      ring_mass_, Ep_, slice_stiffness_,
                              {}, eta_, alpha_, shaft_speed_, ring_speed_, load_x_, load_y_};
   for (const CrownGroup& c : crown_) p.crown_groups.emplace_back(c.drop_m, c.slices);
+  p.tilt = layout_.tilt();
+  p.tilt_inertia_kg_m2 = tilt_inertia_;
+  p.misalignment_x_rad = gx_;
+  p.misalignment_y_rad = gy_;
+  p.slice_xi_m = slice_xi_;
+  p.slice_drop_m = slice_drop_;
+  p.needle_pair_points = pair_points_;
   return p;
 }
 

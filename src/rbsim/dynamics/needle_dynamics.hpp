@@ -76,6 +76,10 @@ struct NeedleDynamicsParameters {
   double needle_mass_kg, needle_inertia_kg_m2, ring_mass_kg, reduced_modulus_Pa, slice_stiffness_N_per_m_e;
   std::vector<std::pair<double, double>> crown_groups; ///< (drop m, slices)
   double viscosity_Pa_s, pressure_viscosity_per_Pa, shaft_speed_rad_s, ring_speed_rad_s, load_x_N, load_y_N;
+  bool tilt = false;
+  double tilt_inertia_kg_m2 = 0.0, misalignment_x_rad = 0.0, misalignment_y_rad = 0.0;
+  std::vector<double> slice_xi_m = {}, slice_drop_m = {};         ///< every slice: axial position, crown drop
+  std::vector<std::pair<double, double>> needle_pair_points = {}; ///< needle-needle contact points: (xi m, share)
 };
 
 class NeedleDynamicsModel {
