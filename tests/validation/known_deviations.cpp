@@ -27,8 +27,8 @@ TEST(KnownDeviationP0, HeatSourceOrderingAt7000rpm3000N) {
   EXPECT_GT(nn, diff);
 }
 
-// P0 Table 2 (row 29): needle-needle forces of 0.64-2.54 N; at 7000 rpm / 3000 N 1.42 N. Deviation: the planar
-// dynamics' needles barely touch (0.04-0.08 N over four revolutions); reasons open (docs/validation.md).
+// P0 Table 2 (row 29): needle-needle forces of 0.64-2.54 N; at 7000 rpm / 3000 N 1.42 N. Deviation: the
+// dynamics' needles barely touch (0.04-0.07 N over four revolutions); reasons open (docs/validation.md).
 TEST(KnownDeviationP0Dynamics, NeedleNeedleForceWithinHalfOfTable2) {
   const DynamicsRun r = run_dynamics(test::p0_dynamics_case(7000, 3000));
   EXPECT_NEAR(r.average.max_needle_needle_force_N / 1.42, 1.0, 0.5);
