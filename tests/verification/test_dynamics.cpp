@@ -7,12 +7,14 @@
 #include "../test_support.hpp"
 #include "rbsim/app/dynamics_run.hpp"
 #include "rbsim/app/dynamics_window.hpp"
+#include "rbsim/contact/hertz_line.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/dynamics/needle_dynamics.hpp"
 #include "rbsim/dynamics/stiff_integrator.hpp"
 #include "rbsim/losses/loss_context.hpp"
 #include "rbsim/losses/losses.hpp"
+#include "rbsim/materials/material.hpp"
 
 using namespace rbsim;
 
@@ -459,4 +461,43 @@ TEST(NeedleDynamics, MisalignedRingTiltsTheNeedlesByHalf) {
   for (double v : q) sum += v;
   EXPECT_NEAR(sum / snap.inner_load_N[most], 1.0, 1e-9);
   EXPECT_GT(std::hypot(snap.ring_moment_x_Nm, snap.ring_moment_y_Nm), 0.0);
+}
+
+// A single needle between rigid rings (issue 6 acceptance): shaft and ring counter-rotating so that the epicyclic
+// orbit speed is zero and the needle stays in the load line. Started with 10 % too little spin, it carries the radial
+// load with the quasi-static (Palmgren) approaches at both contacts and spins up to pure rolling. The load line is an
+// unstable equilibrium of a lone roller under a ring held by a force (the ring's potential -F.X is largest there: an
+// inverted pendulum, e-folding ~2 ms here; neighbours or a cage hold a real set), so the check is at 2 ms, where the
+// needle has spun up and drifted by less than 1 mrad.
+TEST(NeedleDynamics, SingleNeedleCarriesTheLoadAndRollsPurely) {
+  Case c = test::example_case("p0_needle_dynamics");
+  c.bearing.element_count = 1;
+  const double F = 500.0, w_o = c.operating.outer_speed_rad_s;
+  c.operating.radial_load_N = F;
+  c.operating.radial_load_angle_rad = 0.0;
+  const double D = c.bearing.element_diameter_m, L = c.bearing.element_length_m, half = 0.5 * D;
+  const double r_i = 0.5 * c.bearing.inner_raceway_diameter_m(), r_o = 0.5 * c.bearing.outer_raceway_diameter_m();
+  c.operating.inner_speed_rad_s = -w_o * r_o / r_i; // orbit (w_i r_i + w_o r_o) / (r_i + r_o) = 0
+  NeedleDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, c.dynamics.model, c.options.film);
+  const int n = c.bearing.slices;
+  const double Ep = reduced_modulus(c.bearing.ring_material, c.bearing.element_material);
+  const double delta = palmgren_approach(F / n, L / n, Ep); // each contact (Palmgren's does not depend on R)
+  const double pure_spin = w_o * r_o / half;
+  std::vector<double> y(m.layout().size(), 0.0);
+  double* s = &y[m.layout().needle(0)];
+  s[0] = r_i + half - delta;
+  y[0] = s[0] - (r_o - half + delta);
+  s[4] = 0.9 * pure_spin;
+  StiffIntegrator integ = make_dynamics_integrator(m, c.dynamics);
+  integ.reset(0.0, y.data());
+  integ.advance_to(2e-3, y.data());
+  NeedleDynamicsSnapshot snap;
+  m.snapshot(y.data(), snap);
+  EXPECT_NEAR(snap.inner_load_N[0] / F, 1.0, 0.005);
+  EXPECT_NEAR(snap.outer_load_N[0] / F, 1.0, 0.005);
+  EXPECT_NEAR(-y[0] / (2.0 * delta), 1.0, 0.01) << "ring displacement = both approaches";
+  EXPECT_NEAR(s[4] / pure_spin, 1.0, 1e-3);
+  EXPECT_LT(std::abs(std::atan2(s[1], s[0])), 1e-3) << "still in the load line";
+  EXPECT_LT(std::abs(snap.inner_sliding_m_s[0]), 2e-5 * std::abs(w_o) * r_o); // against 6.7 m/s surface speed
+  EXPECT_LT(std::abs(snap.outer_sliding_m_s[0]), 2e-5 * std::abs(w_o) * r_o);
 }

@@ -400,9 +400,10 @@ bool NeedleDynamicsModel::rhs(double /*t*/, const double* y, double* ydot) {
       d[8] += (qy + J_ * w * s[7]) / tilt_inertia_;
     }
   }
-  // Needle-needle contacts between neighbours (j, j+1), P0 eq. 8-10, at the contact points along the needles.
+  // Needle-needle contacts between neighbours (j, j+1), P0 eq. 8-10, at the contact points along the needles (a
+  // single needle has no neighbour).
   const NeedleContactLaw& law = o_.needle_contact;
-  for (int j = 0; j < Z; ++j) {
+  for (int j = 0; j < (Z > 1 ? Z : 0); ++j) {
     const int k = (j + 1) % Z;
     const double* a = y + layout_.needle(j);
     const double* b = y + layout_.needle(k);
@@ -479,6 +480,7 @@ double NeedleDynamicsModel::energy(const double* y) const {
     E += elastic_energy(rho + half - r_o_, slope_o);
     const double* b = y + layout_.needle((j + 1) % Z);
     for (const auto& [xi, share] : pair_points_) {
+      if (Z < 2) break;
       const double ex = b[0] - s[0] + (tilt ? xi * (b[5] - s[5]) : 0.0);
       const double ey = b[1] - s[1] + (tilt ? xi * (b[6] - s[6]) : 0.0);
       const double overlap = D_ - std::hypot(ex, ey);
