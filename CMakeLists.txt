@@ -110,6 +110,17 @@ target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::
                                    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixsparse_shared
                                    SUNDIALS::sunlinsolklu_shared rbsim_warnings)
 
+# Finite elements (docs/theory/fem.md) on deal.II 9.4 and Gmsh, in their own library: only its sources compile the
+# deal.II headers (slow), the rest of rbsim sees plain data (fem/heat_problem.hpp).
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii (release) and deal.ii.g with their dependencies
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(rbsim_fem
+  src/rbsim/fem/mesh.cpp
+  src/rbsim/fem/heat_solver.cpp)
+target_include_directories(rbsim_fem SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(rbsim_fem PUBLIC rbsim PRIVATE ${DEAL_II_TARGET_RELEASE} ${GMSH_LIBRARY} rbsim_warnings)
+
 add_executable(rbsim_cli apps/rbsim/main.cpp)
 set_target_properties(rbsim_cli PROPERTIES OUTPUT_NAME rbsim)
 target_link_libraries(rbsim_cli PRIVATE rbsim CLI11::CLI11 fmt::fmt rbsim_warnings)

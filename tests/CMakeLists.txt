@@ -15,6 +15,9 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_thermal_network.cpp verification/test_coupling.cpp
             verification/test_bearing_networks.cpp verification/test_slip.cpp
             verification/test_dynamics.cpp verification/test_ball_dynamics.cpp)
+add_executable(fem_tests verification/test_fem.cpp)
+target_link_libraries(fem_tests PRIVATE rbsim_fem rbsim GTest::gtest_main rbsim_warnings)
+gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
             validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp)

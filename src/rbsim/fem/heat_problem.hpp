@@ -1,0 +1,123 @@
+#pragma once
+// Steady heat conduction by finite elements (docs/theory/fem.md): the problem as plain data, free of deal.II so that
+// case readers and the pipeline do not compile its headers. Units SI; temperatures in K. Planar 2D problems are per
+// metre of depth (W/m), axisymmetric ones (x = r, y = z) per full revolution (W), 3D ones in W.
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rbsim::fem {
+
+enum class Geometry { planar, axisymmetric, solid };
+const char* to_string(Geometry g);
+
+using Point = std::array<double, 3>;
+/// A field over the domain (unused coordinates are 0).
+using Field = std::function<double(const Point&)>;
+
+struct BoundaryCondition {
+  enum class Kind { temperature, convection, heat_flux };
+  Kind kind = Kind::convection;
+  double temperature_K = 293.15;          ///< temperature: the value; convection: the far-field temperature
+  Field temperature_field;                ///< if set, replaces temperature_K (manufactured solutions)
+  double heat_transfer_W_per_m2K = 0.0;   ///< convection: h
+  std::function<double(double)> h_of_T_K; ///< convection: h(surface temperature), iterated (Picard) if set
+  double emissivity = 0.0;                ///< convection: grey-body radiation to temperature_K as well
+  double heat_flux_W_per_m2 = 0.0;        ///< heat_flux: into the body
+  Field heat_flux_field;                  ///< if set, replaces heat_flux_W_per_m2
+};
+
+struct Material {
+  double conductivity_W_per_mK = 0.0;
+  double heat_W_per_m3 = 0.0; ///< volumetric source
+  Field heat_field;           ///< if set, replaces heat_W_per_m3
+};
+
+/// A triangulated domain with named bodies (material ids) and named boundaries (boundary ids); built by the
+/// generators below or read from a Gmsh model (fem/gmsh_geometry).
+class Mesh {
+public:
+  Mesh();
+  ~Mesh();
+  Mesh(Mesh&&) noexcept;
+  Mesh& operator=(Mesh&&) noexcept;
+
+  /// Rectangle [x0, x1] x [y0, y1] split into nx x ny cells; boundaries "left", "right", "bottom", "top"; body
+  /// "body". Axisymmetric: x is the radius (x0 >= 0).
+  static Mesh rectangle(Geometry g, double x0, double x1, double y0, double y1, int nx, int ny);
+  /// Box [0, a] x [0, b] x [0, c], n cells per edge; boundaries "x0", "x1", "y0", "y1", "z0", "z1".
+  static Mesh box(double a, double b, double c, int n);
+  /// Planar annulus r_i < r < r_o, boundaries "inner", "outer" (curved: a polar manifold), `cells` around.
+  static Mesh annulus(double inner_radius, double outer_radius, int cells_around, int cells_radial);
+  /// Reads a Gmsh .msh file with physical groups: surfaces (2D) or volumes (3D) are the bodies, curves (2D) or
+  /// surfaces (3D) the boundaries, by their physical names. Quadrilateral or hexahedral elements only.
+  static Mesh from_gmsh(const std::string& path, Geometry g);
+
+  void refine_globally(int times);
+  [[nodiscard]] Geometry geometry() const;
+  [[nodiscard]] int dimension() const;
+  [[nodiscard]] std::size_t cells() const;
+  [[nodiscard]] const std::map<std::string, int>& boundary_ids() const;
+  [[nodiscard]] const std::map<std::string, int>& body_ids() const;
+
+  struct Impl;
+  [[nodiscard]] Impl& impl() const { return *impl_; }
+
+private:
+  std::unique_ptr<Impl> impl_;
+};
+
+struct Problem {
+  std::map<std::string, Material> materials;           ///< by body name; every body needs one
+  std::map<std::string, BoundaryCondition> boundaries; ///< by boundary name; absent: insulated
+};
+
+struct Options {
+  int degree = 1; ///< Lagrange elements Q1 or Q2
+  enum class Solver { cg_ssor, cg_amg, direct } solver = Solver::cg_amg;
+  double relative_tolerance = 1e-12; ///< CG: residual / right-hand side
+  int max_picard = 50;               ///< temperature-dependent h and radiation
+  double picard_tolerance_K = 1e-6;
+};
+
+struct RangeStats {
+  double min_K = 0.0, max_K = 0.0, mean_K = 0.0;
+};
+
+/// The solved field and what was measured on it.
+class Solution {
+public:
+  Solution();
+  ~Solution();
+  Solution(Solution&&) noexcept;
+  Solution& operator=(Solution&&) noexcept;
+
+  std::size_t dofs = 0, cells = 0;
+  int linear_iterations = 0, picard_iterations = 0;
+  double heat_generated_W = 0.0;                    ///< volumetric sources
+  double heat_flux_in_W = 0.0;                      ///< through heat_flux boundaries
+  std::map<std::string, double> boundary_outflow_W; ///< convection/radiation and fixed-temperature boundaries
+  double energy_imbalance_relative = 0.0;           ///< |in - out| / max(in, out)
+  std::map<std::string, RangeStats> bodies, surfaces;
+  double setup_s = 0.0, assemble_s = 0.0, solve_s = 0.0;
+
+  /// Temperature at a point of the domain (throws ModelError outside it).
+  [[nodiscard]] double at(const Point& p) const;
+  /// L2 norm of (T - exact) over the domain (unweighted, also for axisymmetric problems).
+  [[nodiscard]] double l2_error(const Field& exact) const;
+  /// ParaView file: temperature (K and degC) and body ids.
+  void write_vtu(const std::string& path) const;
+
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
+/// Steady conduction -div(k grad T) = q with the boundary conditions; Picard iterations when h depends on T or
+/// radiation is on. Throws InputError for a body without material or a boundary name the mesh lacks, SolverError if
+/// CG or the Picard iteration does not converge.
+Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& options = {});
+
+} // namespace rbsim::fem

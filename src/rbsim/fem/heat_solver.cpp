@@ -1,0 +1,455 @@
+// Steady heat conduction with deal.II (docs/theory/fem.md): Lagrange elements of degree 1 or 2 on quadrilaterals or
+// hexahedra, planar, axisymmetric (weight r) or 3D; fixed-temperature, convection (with temperature-dependent h and
+// radiation, Picard), heat-flux and insulated boundaries; CG with SSOR or Trilinos ML AMG, or UMFPACK.
+#include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/precondition.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/fem/mesh_impl.hpp"
+
+namespace rbsim::fem {
+
+namespace {
+
+constexpr double stefan_boltzmann = 5.670374419e-8;
+
+/// Trilinos (the AMG) needs MPI; a serial rbsim starts it once as a singleton and ends it at exit.
+void ensure_mpi() {
+  int started = 0;
+  MPI_Initialized(&started);
+  if (started) return;
+  MPI_Init(nullptr, nullptr);
+  std::atexit([] {
+    int done = 0;
+    MPI_Finalized(&done);
+    if (!done) MPI_Finalize();
+  });
+}
+
+template <int dim> Point to_point(const dealii::Point<dim>& p) {
+  Point q{0.0, 0.0, 0.0};
+  for (int d = 0; d < dim; ++d) q[d] = p[d];
+  return q;
+}
+
+template <int dim> class FieldFunction : public dealii::Function<dim> {
+public:
+  explicit FieldFunction(Field f) : f_(std::move(f)) {}
+  double value(const dealii::Point<dim>& p, const unsigned int = 0) const override { return f_(to_point(p)); }
+
+private:
+  Field f_;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+/// Base of the dimension-specific solution data.
+struct Solution::Impl {
+  virtual ~Impl() = default;
+  [[nodiscard]] virtual double at(const Point& p) const = 0;
+  [[nodiscard]] virtual double l2_error(const Field& exact) const = 0;
+  virtual void write_vtu(const std::string& path) const = 0;
+};
+
+namespace {
+
+template <int dim> struct SolutionData : Solution::Impl {
+  const dealii::Triangulation<dim>* tria = nullptr;
+  std::unique_ptr<dealii::FE_Q<dim>> fe;
+  std::unique_ptr<dealii::MappingQ<dim>> mapping;
+  dealii::DoFHandler<dim> dof;
+  dealii::Vector<double> T;
+  int degree = 1;
+
+  [[nodiscard]] double at(const Point& p) const override {
+    dealii::Point<dim> q;
+    for (int d = 0; d < dim; ++d) q[d] = p[d];
+    try {
+      return dealii::VectorTools::point_value(*mapping, dof, T, q);
+    } catch (const std::exception&) {
+      std::ostringstream os;
+      os << "fem: the point (" << p[0] << ", " << p[1] << ", " << p[2] << ") m is outside the mesh";
+      throw ModelError(os.str());
+    }
+  }
+
+  [[nodiscard]] double l2_error(const Field& exact) const override {
+    dealii::Vector<float> cellwise(tria->n_active_cells());
+    const FieldFunction<dim> f(exact);
+    dealii::VectorTools::integrate_difference(*mapping, dof, T, f, cellwise, dealii::QGauss<dim>(degree + 3),
+                                              dealii::VectorTools::L2_norm);
+    return dealii::VectorTools::compute_global_error(*tria, cellwise, dealii::VectorTools::L2_norm);
+  }
+
+  void write_vtu(const std::string& path) const override {
+    dealii::Vector<double> celsius(T);
+    celsius.add(-273.15);
+    dealii::Vector<float> body(tria->n_active_cells());
+    unsigned k = 0;
+    for (const auto& cell : tria->active_cell_iterators()) body[k++] = static_cast<float>(cell->material_id());
+    dealii::DataOut<dim> out;
+    out.attach_dof_handler(dof);
+    out.add_data_vector(T, "temperature_K");
+    out.add_data_vector(celsius, "temperature_degC");
+    out.add_data_vector(body, "body");
+    out.build_patches(*mapping, static_cast<unsigned>(degree), dealii::DataOut<dim>::curved_inner_cells);
+    // Written beside the target and renamed: no half-written file on failure.
+    const std::string tmp = path + ".part";
+    {
+      std::ofstream os(tmp);
+      if (!os) throw ModelError("fem: cannot write " + path);
+      out.write_vtu(os);
+      if (!os) throw ModelError("fem: cannot write " + path);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ModelError("fem: cannot write " + path);
+  }
+};
+
+template <int dim>
+Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const Problem& problem, const Options& o) {
+  using namespace dealii;
+  const auto t_setup = std::chrono::steady_clock::now();
+  const bool axi = mesh.geometry() == Geometry::axisymmetric;
+  const double revolution = axi ? 2.0 * constants::pi : 1.0;
+  if (o.degree < 1 || o.degree > 2) throw InputError("fem.degree", std::to_string(o.degree) + " must be 1 or 2");
+  // Names -> ids, every body with a material, every boundary condition on an existing surface.
+  std::map<int, const Material*> material_of;
+  for (const auto& [name, id] : mesh.body_ids()) {
+    const auto it = problem.materials.find(name);
+    if (it == problem.materials.end())
+      throw InputError("fem.materials", "the body \"" + name + "\" of the mesh has no material");
+    if (!(it->second.conductivity_W_per_mK > 0.0))
+      throw InputError("fem.materials." + name + ".conductivity", "must be positive");
+    material_of[id] = &it->second;
+  }
+  for (const auto& [name, m] : problem.materials)
+    if (mesh.body_ids().count(name) == 0)
+      throw InputError("fem.materials." + name, "the mesh has no body \"" + name + "\"");
+  std::map<int, std::pair<std::string, const BoundaryCondition*>> bc_of;
+  for (const auto& [name, bc] : problem.boundaries) {
+    const auto it = mesh.boundary_ids().find(name);
+    if (it == mesh.boundary_ids().end()) {
+      std::string known;
+      for (const auto& [n, id] : mesh.boundary_ids()) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("fem.boundaries." + name, "the mesh has no surface \"" + name + "\" (it has: " + known + ")");
+    }
+    bc_of[it->second] = {name, &bc};
+  }
+
+  auto data = std::make_unique<SolutionData<dim>>();
+  data->tria = &tria;
+  data->degree = o.degree;
+  data->fe = std::make_unique<FE_Q<dim>>(static_cast<unsigned>(o.degree));
+  data->mapping = std::make_unique<MappingQ<dim>>(static_cast<unsigned>(o.degree));
+  data->dof.reinit(tria);
+  data->dof.distribute_dofs(*data->fe);
+  const auto n = data->dof.n_dofs();
+
+  AffineConstraints<double> constraints;
+  DoFTools::make_hanging_node_constraints(data->dof, constraints);
+  std::vector<std::pair<std::string, std::vector<bool>>> fixed; // fixed-temperature DoFs per boundary
+  for (const auto& [id, named] : bc_of) {
+    const BoundaryCondition& bc = *named.second;
+    if (bc.kind != BoundaryCondition::Kind::temperature) continue;
+    const Field f =
+        bc.temperature_field ? bc.temperature_field : Field([v = bc.temperature_K](const Point&) { return v; });
+    FieldFunction<dim> g(f);
+    std::map<types::global_dof_index, double> values;
+    VectorTools::interpolate_boundary_values(*data->mapping, data->dof, static_cast<types::boundary_id>(id), g, values);
+    std::vector<bool> mask(n, false);
+    for (const auto& [k, v] : values) {
+      mask[k] = true;
+      if (!constraints.is_constrained(k)) {
+        constraints.add_line(k);
+        constraints.set_inhomogeneity(k, v);
+      }
+    }
+    fixed.emplace_back(named.first, std::move(mask));
+  }
+  constraints.close();
+  DynamicSparsityPattern dsp(n);
+  DoFTools::make_sparsity_pattern(data->dof, dsp, constraints, true);
+  SparsityPattern pattern;
+  pattern.copy_from(dsp);
+  SparseMatrix<double> K, K_full;
+  K.reinit(pattern);
+  K_full.reinit(pattern);
+  Vector<double> F(n), F_full(n);
+  data->T.reinit(n);
+  bool nonlinear = false;
+  double T_start = 0.0;
+  int boundary_count = 0;
+  for (const auto& [id, named] : bc_of) {
+    const BoundaryCondition& bc = *named.second;
+    if (bc.kind == BoundaryCondition::Kind::convection && (bc.h_of_T_K || bc.emissivity > 0.0)) nonlinear = true;
+    if (bc.kind != BoundaryCondition::Kind::heat_flux) T_start += bc.temperature_K, ++boundary_count;
+  }
+  data->T = boundary_count > 0 ? T_start / boundary_count : 293.15;
+  constraints.distribute(data->T);
+
+  Solution out;
+  out.dofs = n;
+  out.cells = tria.n_active_cells();
+  out.setup_s = seconds_since(t_setup);
+
+  const QGauss<dim> quad(static_cast<unsigned>(o.degree + 1));
+  const QGauss<dim - 1> face_quad(static_cast<unsigned>(o.degree + 1));
+  FEValues<dim> fv(*data->mapping, *data->fe, quad,
+                   update_values | update_gradients | update_quadrature_points | update_JxW_values);
+  FEFaceValues<dim> ff(*data->mapping, *data->fe, face_quad,
+                       update_values | update_quadrature_points | update_JxW_values);
+  const unsigned per_cell = data->fe->n_dofs_per_cell();
+  FullMatrix<double> Ke(per_cell, per_cell);
+  Vector<double> Fe(per_cell);
+  std::vector<types::global_dof_index> dofs(per_cell);
+  std::vector<double> T_q(face_quad.size());
+
+  // h of a convection face at the previous iterate: h(T) or h, plus the linearised radiation.
+  const auto h_effective = [](const BoundaryCondition& bc, double T) {
+    double h = bc.h_of_T_K ? bc.h_of_T_K(T) : bc.heat_transfer_W_per_m2K;
+    if (bc.emissivity > 0.0) {
+      const double Ta = bc.temperature_K;
+      h += bc.emissivity * stefan_boltzmann * (T * T + Ta * Ta) * (T + Ta);
+    }
+    return h;
+  };
+  const auto far_temperature = [](const BoundaryCondition& bc, const Point& p) {
+    return bc.temperature_field ? bc.temperature_field(p) : bc.temperature_K;
+  };
+
+  Vector<double> previous(n);
+  double assemble_s = 0.0, solve_s = 0.0;
+  for (int it = 1;; ++it) {
+    const auto t_assemble = std::chrono::steady_clock::now();
+    K = 0.0;
+    K_full = 0.0;
+    F = 0.0;
+    F_full = 0.0;
+    for (const auto& cell : data->dof.active_cell_iterators()) {
+      const Material& mat = *material_of.at(static_cast<int>(cell->material_id()));
+      fv.reinit(cell);
+      Ke = 0.0;
+      Fe = 0.0;
+      for (unsigned q = 0; q < quad.size(); ++q) {
+        const Point x = to_point(fv.quadrature_point(q));
+        const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
+        const double source = mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3;
+        for (unsigned i = 0; i < per_cell; ++i) {
+          for (unsigned j = 0; j < per_cell; ++j)
+            Ke(i, j) += mat.conductivity_W_per_mK * (fv.shape_grad(i, q) * fv.shape_grad(j, q)) * w;
+          Fe(i) += source * fv.shape_value(i, q) * w;
+        }
+      }
+      for (const auto f : cell->face_indices()) {
+        if (!cell->face(f)->at_boundary()) continue;
+        const auto found = bc_of.find(static_cast<int>(cell->face(f)->boundary_id()));
+        if (found == bc_of.end()) continue;
+        const BoundaryCondition& bc = *found->second.second;
+        if (bc.kind == BoundaryCondition::Kind::temperature) continue;
+        ff.reinit(cell, f);
+        if (bc.kind == BoundaryCondition::Kind::convection) ff.get_function_values(data->T, T_q);
+        for (unsigned q = 0; q < face_quad.size(); ++q) {
+          const Point x = to_point(ff.quadrature_point(q));
+          const double w = ff.JxW(q) * (axi ? x[0] : 1.0);
+          if (bc.kind == BoundaryCondition::Kind::heat_flux) {
+            const double qf = bc.heat_flux_field ? bc.heat_flux_field(x) : bc.heat_flux_W_per_m2;
+            for (unsigned i = 0; i < per_cell; ++i) Fe(i) += qf * ff.shape_value(i, q) * w;
+          } else {
+            const double h = h_effective(bc, T_q[q]), Tinf = far_temperature(bc, x);
+            for (unsigned i = 0; i < per_cell; ++i) {
+              for (unsigned j = 0; j < per_cell; ++j) Ke(i, j) += h * ff.shape_value(i, q) * ff.shape_value(j, q) * w;
+              Fe(i) += h * Tinf * ff.shape_value(i, q) * w;
+            }
+          }
+        }
+      }
+      cell->get_dof_indices(dofs);
+      constraints.distribute_local_to_global(Ke, Fe, dofs, K, F);
+      K_full.add(dofs, Ke);
+      for (unsigned i = 0; i < per_cell; ++i) F_full(dofs[i]) += Fe(i);
+    }
+    assemble_s += seconds_since(t_assemble);
+    const auto t_solve = std::chrono::steady_clock::now();
+    previous = data->T;
+    Vector<double> x(n);
+    x = data->T;
+    if (o.solver == Options::Solver::direct) {
+      SparseDirectUMFPACK lu;
+      lu.initialize(K);
+      lu.vmult(x, F);
+    } else {
+      SolverControl control(std::max<unsigned>(1000, static_cast<unsigned>(n)),
+                            std::max(o.relative_tolerance * F.l2_norm(), 1e-300));
+      SolverCG<Vector<double>> cg(control);
+      try {
+        if (o.solver == Options::Solver::cg_amg) {
+          ensure_mpi();
+          TrilinosWrappers::PreconditionAMG amg;
+          TrilinosWrappers::PreconditionAMG::AdditionalData ad;
+          ad.elliptic = true;
+          ad.higher_order_elements = o.degree > 1;
+          ad.smoother_sweeps = 2;
+          ad.aggregation_threshold = 0.02;
+          amg.initialize(K, ad);
+          cg.solve(K, x, F, amg);
+        } else {
+          PreconditionSSOR<SparseMatrix<double>> ssor;
+          ssor.initialize(K, 1.2);
+          cg.solve(K, x, F, ssor);
+        }
+      } catch (const SolverControl::NoConvergence& e) {
+        std::ostringstream os;
+        os << "fem: CG did not converge in " << e.last_step << " iterations (residual " << e.last_residual
+           << ", wanted " << control.tolerance() << ") on " << n << " unknowns";
+        throw SolverError(os.str());
+      }
+      out.linear_iterations += static_cast<int>(control.last_step());
+    }
+    constraints.distribute(x);
+    data->T = x;
+    solve_s += seconds_since(t_solve);
+    out.picard_iterations = it;
+    if (!nonlinear) break;
+    Vector<double> change(data->T);
+    change -= previous;
+    if (change.linfty_norm() < o.picard_tolerance_K) break;
+    if (it >= o.max_picard) {
+      std::ostringstream os;
+      os << "fem: the temperature-dependent boundary conditions did not converge in " << it
+         << " Picard iterations (last change " << change.linfty_norm() << " K)";
+      throw SolverError(os.str());
+    }
+  }
+  out.assemble_s = assemble_s;
+  out.solve_s = solve_s;
+  for (double v : data->T)
+    if (!std::isfinite(v)) throw SolverError("fem: the temperature field is not finite");
+
+  // Post-processing: sources, boundary flows, energy balance, statistics per body and surface.
+  Vector<double> reaction(n); // F - K T at the fixed-temperature DoFs = heat leaving there
+  K_full.vmult(reaction, data->T);
+  reaction.sadd(-1.0, 1.0, F_full);
+  std::vector<bool> counted(n, false);
+  for (const auto& [name, mask] : fixed) {
+    double sum = 0.0;
+    for (types::global_dof_index k = 0; k < n; ++k)
+      if (mask[k] && !counted[k]) sum += reaction[k], counted[k] = true;
+    out.boundary_outflow_W[name] += revolution * sum;
+  }
+  std::map<int, double> body_volume, body_integral, surface_area, surface_integral;
+  std::map<int, RangeStats> body_range, surface_range;
+  const auto extend = [](std::map<int, RangeStats>& m, int id, double T) {
+    auto [it, fresh] = m.try_emplace(id, RangeStats{T, T, 0.0});
+    if (!fresh) it->second.min_K = std::min(it->second.min_K, T), it->second.max_K = std::max(it->second.max_K, T);
+  };
+  std::vector<double> T_cell(quad.size());
+  for (const auto& cell : data->dof.active_cell_iterators()) {
+    const int body = static_cast<int>(cell->material_id());
+    const Material& mat = *material_of.at(body);
+    fv.reinit(cell);
+    fv.get_function_values(data->T, T_cell);
+    for (unsigned q = 0; q < quad.size(); ++q) {
+      const Point x = to_point(fv.quadrature_point(q));
+      const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
+      out.heat_generated_W += revolution * (mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3) * w;
+      body_volume[body] += w;
+      body_integral[body] += T_cell[q] * w;
+    }
+    cell->get_dof_indices(dofs);
+    for (const auto k : dofs) extend(body_range, body, data->T[k]);
+    for (const auto f : cell->face_indices()) {
+      if (!cell->face(f)->at_boundary()) continue;
+      const int id = static_cast<int>(cell->face(f)->boundary_id());
+      ff.reinit(cell, f);
+      ff.get_function_values(data->T, T_q);
+      const auto found = bc_of.find(id);
+      for (unsigned q = 0; q < face_quad.size(); ++q) {
+        const Point x = to_point(ff.quadrature_point(q));
+        const double w = ff.JxW(q) * (axi ? x[0] : 1.0);
+        surface_area[id] += w;
+        surface_integral[id] += T_q[q] * w;
+        if (found == bc_of.end()) continue;
+        const BoundaryCondition& bc = *found->second.second;
+        if (bc.kind == BoundaryCondition::Kind::heat_flux)
+          out.heat_flux_in_W += revolution * (bc.heat_flux_field ? bc.heat_flux_field(x) : bc.heat_flux_W_per_m2) * w;
+        else if (bc.kind == BoundaryCondition::Kind::convection) {
+          // The h of the last linear solve (its Picard iterate), so that the balance is the discrete one.
+          std::vector<double> Tprev(face_quad.size());
+          ff.get_function_values(previous, Tprev);
+          out.boundary_outflow_W[found->second.first] +=
+              revolution * h_effective(bc, Tprev[q]) * (T_q[q] - far_temperature(bc, x)) * w;
+        }
+      }
+      std::vector<types::global_dof_index> face_dofs(data->fe->n_dofs_per_face());
+      cell->face(f)->get_dof_indices(face_dofs);
+      for (const auto k : face_dofs) extend(surface_range, id, data->T[k]);
+    }
+  }
+  for (const auto& [name, id] : mesh.body_ids()) {
+    RangeStats s = body_range[id];
+    s.mean_K = body_volume[id] > 0.0 ? body_integral[id] / body_volume[id] : 0.0;
+    out.bodies[name] = s;
+  }
+  for (const auto& [name, id] : mesh.boundary_ids()) {
+    if (surface_area.count(id) == 0) continue;
+    RangeStats s = surface_range[id];
+    s.mean_K = surface_integral[id] / surface_area[id];
+    out.surfaces[name] = s;
+  }
+  double outflow = 0.0;
+  for (const auto& [name, W] : out.boundary_outflow_W) outflow += W;
+  const double in = out.heat_generated_W + out.heat_flux_in_W;
+  const double scale = std::max({std::abs(in), std::abs(outflow), 1e-300});
+  out.energy_imbalance_relative = std::abs(in - outflow) / scale;
+  out.impl = std::move(data);
+  return out;
+}
+
+} // namespace
+
+Solution::Solution() = default;
+Solution::~Solution() = default;
+Solution::Solution(Solution&&) noexcept = default;
+Solution& Solution::operator=(Solution&&) noexcept = default;
+
+double Solution::at(const Point& p) const { return impl->at(p); }
+double Solution::l2_error(const Field& exact) const { return impl->l2_error(exact); }
+void Solution::write_vtu(const std::string& path) const { impl->write_vtu(path); }
+
+Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& options) {
+  const Mesh::Impl& m = mesh.impl();
+  if (m.tria3) return solve<3>(*m.tria3, mesh, problem, options);
+  return solve<2>(*m.tria2, mesh, problem, options);
+}
+
+} // namespace rbsim::fem

@@ -1,0 +1,117 @@
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+
+#include <fstream>
+#include <gmsh.h>
+
+#include "rbsim/core/errors.hpp"
+#include "rbsim/fem/mesh_impl.hpp"
+
+namespace rbsim::fem {
+
+const char* to_string(Geometry g) {
+  switch (g) {
+  case Geometry::planar:
+    return "planar";
+  case Geometry::axisymmetric:
+    return "axisymmetric";
+  case Geometry::solid:
+    return "solid";
+  }
+  return "unknown";
+}
+
+Mesh::Mesh() : impl_(std::make_unique<Impl>()) {}
+Mesh::~Mesh() = default;
+Mesh::Mesh(Mesh&&) noexcept = default;
+Mesh& Mesh::operator=(Mesh&&) noexcept = default;
+
+Mesh Mesh::rectangle(Geometry g, double x0, double x1, double y0, double y1, int nx, int ny) {
+  if (g == Geometry::solid) throw ModelError("fem: a rectangle is a 2D (planar or axisymmetric) domain");
+  if (g == Geometry::axisymmetric && x0 < 0.0) throw ModelError("fem: an axisymmetric domain has r >= 0");
+  Mesh m;
+  m.impl_->geometry = g;
+  m.impl_->tria2 = std::make_unique<dealii::Triangulation<2>>();
+  dealii::GridGenerator::subdivided_hyper_rectangle(*m.impl_->tria2,
+                                                    {static_cast<unsigned>(nx), static_cast<unsigned>(ny)},
+                                                    dealii::Point<2>(x0, y0), dealii::Point<2>(x1, y1), true);
+  // colorize numbers the faces and also the cells by octant: one body here.
+  for (auto& cell : m.impl_->tria2->active_cell_iterators()) cell->set_material_id(0);
+  m.impl_->boundary_ids = {{"left", 0}, {"right", 1}, {"bottom", 2}, {"top", 3}};
+  m.impl_->body_ids = {{"body", 0}};
+  return m;
+}
+
+Mesh Mesh::box(double a, double b, double c, int n) {
+  Mesh m;
+  m.impl_->geometry = Geometry::solid;
+  m.impl_->tria3 = std::make_unique<dealii::Triangulation<3>>();
+  const auto u = static_cast<unsigned>(n);
+  dealii::GridGenerator::subdivided_hyper_rectangle(*m.impl_->tria3, {u, u, u}, dealii::Point<3>(0.0, 0.0, 0.0),
+                                                    dealii::Point<3>(a, b, c), true);
+  for (auto& cell : m.impl_->tria3->active_cell_iterators()) cell->set_material_id(0);
+  m.impl_->boundary_ids = {{"x0", 0}, {"x1", 1}, {"y0", 2}, {"y1", 3}, {"z0", 4}, {"z1", 5}};
+  m.impl_->body_ids = {{"body", 0}};
+  return m;
+}
+
+Mesh Mesh::annulus(double ri, double ro, int around, int radial) {
+  if (!(ri > 0.0 && ro > ri)) throw ModelError("fem: an annulus needs 0 < inner radius < outer radius");
+  Mesh m;
+  m.impl_->geometry = Geometry::planar;
+  m.impl_->tria2 = std::make_unique<dealii::Triangulation<2>>();
+  dealii::GridGenerator::hyper_shell(*m.impl_->tria2, dealii::Point<2>(), ri, ro, static_cast<unsigned>(around), true);
+  // hyper_shell attaches a spherical manifold (id 0) to every cell; radial refinement keeps it.
+  for (int k = 1; k < radial; k *= 2) m.impl_->tria2->refine_global(1);
+  m.impl_->boundary_ids = {{"inner", 0}, {"outer", 1}};
+  m.impl_->body_ids = {{"body", 0}};
+  return m;
+}
+
+Mesh Mesh::from_gmsh(const std::string& path, Geometry g) {
+  Mesh m;
+  m.impl_->geometry = g;
+  std::ifstream probe(path);
+  if (!probe) throw InputError("fem.mesh", "cannot read the mesh file " + path);
+  // Physical names -> ids (deal.II's reader takes the physical tags as material and boundary ids).
+  const int dim = g == Geometry::solid ? 3 : 2;
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::open(path);
+  for (int d : {dim, dim - 1}) {
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups, d);
+    for (const auto& [gd, tag] : groups) {
+      std::string name;
+      gmsh::model::getPhysicalName(gd, tag, name);
+      if (name.empty()) name = "group_" + std::to_string(tag);
+      (d == dim ? m.impl_->body_ids : m.impl_->boundary_ids)[name] = tag;
+    }
+  }
+  gmsh::finalize();
+  if (g == Geometry::solid) {
+    m.impl_->tria3 = std::make_unique<dealii::Triangulation<3>>();
+    dealii::GridIn<3> in(*m.impl_->tria3);
+    in.read_msh(path);
+  } else {
+    m.impl_->tria2 = std::make_unique<dealii::Triangulation<2>>();
+    dealii::GridIn<2> in(*m.impl_->tria2);
+    in.read_msh(path);
+  }
+  return m;
+}
+
+void Mesh::refine_globally(int times) {
+  if (impl_->tria2) impl_->tria2->refine_global(static_cast<unsigned>(times));
+  if (impl_->tria3) impl_->tria3->refine_global(static_cast<unsigned>(times));
+}
+
+Geometry Mesh::geometry() const { return impl_->geometry; }
+int Mesh::dimension() const { return impl_->tria3 ? 3 : 2; }
+std::size_t Mesh::cells() const {
+  return impl_->tria3 ? impl_->tria3->n_active_cells() : impl_->tria2->n_active_cells();
+}
+const std::map<std::string, int>& Mesh::boundary_ids() const { return impl_->boundary_ids; }
+const std::map<std::string, int>& Mesh::body_ids() const { return impl_->body_ids; }
+
+} // namespace rbsim::fem

@@ -1,0 +1,252 @@
+// Verification of the steady heat-conduction FEM (docs/theory/fem.md): manufactured solutions in 2D, axisymmetric and
+// 3D with the observed L2 convergence order of Q1 and Q2 elements, the convected annulus against its closed form, the
+// energy balance, a slab with radiation against its scalar solution, and the input checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/fem/heat_problem.hpp"
+
+using namespace rbsim;
+using namespace rbsim::fem;
+
+namespace {
+
+constexpr double pi = constants::pi;
+
+/// Observed orders log2(e_h / e_{h/2}) of a sequence of halvings.
+std::vector<double> orders(const std::vector<double>& e) {
+  std::vector<double> p;
+  for (std::size_t i = 1; i < e.size(); ++i) p.push_back(std::log2(e[i - 1] / e[i]));
+  return p;
+}
+
+void expect_order(const std::vector<double>& errors, double want, const char* what) {
+  const std::vector<double> p = orders(errors);
+  for (std::size_t i = 0; i < errors.size(); ++i) std::printf("%s: error %.3e%s\n", what, errors[i], i ? "" : "");
+  for (double v : p) std::printf("%s: order %.3f\n", what, v);
+  EXPECT_NEAR(p.back(), want, 0.1) << what;
+}
+
+} // namespace
+
+// 2D planar: T = 300 + sin(pi x) sin(pi y) + x y on the unit square, k = 2; fixed temperatures on the left and bottom,
+// the exact inflow on the right (heat flux) and convection at the top with the far-field temperature that the exact
+// solution satisfies, -k dT/dn = h (T - T_inf).
+TEST(Fem, ManufacturedSolution2DConvergesAtOrderTwoAndThree) {
+  const double k = 2.0, h = 50.0;
+  const Field exact = [](const Point& x) { return 300.0 + std::sin(pi * x[0]) * std::sin(pi * x[1]) + x[0] * x[1]; };
+  Problem pb;
+  pb.materials["body"] = {
+      k, 0.0, [k](const Point& x) { return 2.0 * k * pi * pi * std::sin(pi * x[0]) * std::sin(pi * x[1]); }};
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_field = exact;
+  pb.boundaries["left"] = fixed;
+  pb.boundaries["bottom"] = fixed;
+  BoundaryCondition flux;
+  flux.kind = BoundaryCondition::Kind::heat_flux;
+  flux.heat_flux_field = [k](const Point& x) { return k * (-pi * std::sin(pi * x[1]) + x[1]); }; // k dT/dx at x = 1
+  pb.boundaries["right"] = flux;
+  BoundaryCondition conv;
+  conv.kind = BoundaryCondition::Kind::convection;
+  conv.heat_transfer_W_per_m2K = h;
+  conv.temperature_field = [&](const Point& x) { return exact(x) + k / h * (-pi * std::sin(pi * x[0]) + x[0]); };
+  pb.boundaries["top"] = conv;
+  for (int degree : {1, 2}) {
+    std::vector<double> e;
+    for (int n : {8, 16, 32, 64}) {
+      const Mesh m = Mesh::rectangle(Geometry::planar, 0.0, 1.0, 0.0, 1.0, n, n);
+      Options o;
+      o.degree = degree;
+      const Solution s = solve_steady(m, pb, o);
+      e.push_back(s.l2_error(exact));
+      EXPECT_LT(s.energy_imbalance_relative, 1e-8);
+    }
+    expect_order(e, degree + 1.0, degree == 1 ? "2D Q1" : "2D Q2");
+  }
+}
+
+// Axisymmetric (x = r, y = z), the axis r = 0 inside the domain (its natural condition): T = 300 + (1 - r^2) sin(pi z)
+// + r^2 z; convection on r = 1, fixed temperatures on z = 0 and z = 1.
+TEST(Fem, ManufacturedSolutionAxisymmetricConvergesAtOrderTwoAndThree) {
+  const double k = 15.0, h = 200.0;
+  const Field exact = [](const Point& x) {
+    return 300.0 + (1.0 - x[0] * x[0]) * std::sin(pi * x[1]) + x[0] * x[0] * x[1];
+  };
+  Problem pb;
+  pb.materials["body"] = {k, 0.0, [k](const Point& x) {
+                            const double r = x[0], z = x[1];
+                            return -k *
+                                   (-4.0 * std::sin(pi * z) + 4.0 * z - pi * pi * (1.0 - r * r) * std::sin(pi * z));
+                          }};
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_field = exact;
+  pb.boundaries["bottom"] = fixed;
+  pb.boundaries["top"] = fixed;
+  BoundaryCondition conv;
+  conv.kind = BoundaryCondition::Kind::convection;
+  conv.heat_transfer_W_per_m2K = h;
+  conv.temperature_field = [&](const Point& x) { return exact(x) + k / h * (-2.0 * std::sin(pi * x[1]) + 2.0 * x[1]); };
+  pb.boundaries["right"] = conv;
+  for (int degree : {1, 2}) {
+    std::vector<double> e;
+    for (int n : {8, 16, 32, 64}) {
+      const Mesh m = Mesh::rectangle(Geometry::axisymmetric, 0.0, 1.0, 0.0, 1.0, n, n);
+      Options o;
+      o.degree = degree;
+      const Solution s = solve_steady(m, pb, o);
+      e.push_back(s.l2_error(exact));
+      EXPECT_LT(s.energy_imbalance_relative, 1e-8);
+    }
+    expect_order(e, degree + 1.0, degree == 1 ? "axisymmetric Q1" : "axisymmetric Q2");
+  }
+}
+
+// 3D: T = 300 + sin(pi x) sin(pi y) sin(pi z) + x y z on the unit cube, fixed temperatures all round.
+TEST(Fem, ManufacturedSolution3DConvergesAtOrderTwoAndThree) {
+  const double k = 5.0;
+  const Field exact = [](const Point& x) {
+    return 300.0 + std::sin(pi * x[0]) * std::sin(pi * x[1]) * std::sin(pi * x[2]) + x[0] * x[1] * x[2];
+  };
+  Problem pb;
+  pb.materials["body"] = {k, 0.0, [k](const Point& x) {
+                            return 3.0 * k * pi * pi * std::sin(pi * x[0]) * std::sin(pi * x[1]) * std::sin(pi * x[2]);
+                          }};
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_field = exact;
+  for (const char* b : {"x0", "x1", "y0", "y1", "z0", "z1"}) pb.boundaries[b] = fixed;
+  for (int degree : {1, 2}) {
+    std::vector<double> e;
+    for (int n : {4, 8, 16}) {
+      const Mesh m = Mesh::box(1.0, 1.0, 1.0, n);
+      Options o;
+      o.degree = degree;
+      const Solution s = solve_steady(m, pb, o);
+      e.push_back(s.l2_error(exact));
+      EXPECT_LT(s.energy_imbalance_relative, 1e-8);
+    }
+    expect_order(e, degree + 1.0, degree == 1 ? "3D Q1" : "3D Q2");
+  }
+}
+
+// Annulus, inner surface at 100 degC, convection outside (h = 50, 20 degC), k = 40: against
+// T(r) = T_i - (T_i - T_inf) ln(r / r_i) / (ln(r_o / r_i) + k / (h r_o)) and the heat per metre
+// q' = (T_i - T_inf) / (ln(r_o / r_i) / (2 pi k) + 1 / (2 pi r_o h)).
+TEST(Fem, ConvectedAnnulusMatchesTheClosedForm) {
+  const double ri = 0.02, ro = 0.05, k = 40.0, h = 50.0, Ti = 373.15, Tinf = 293.15;
+  const double denom = std::log(ro / ri) + k / (h * ro);
+  const auto analytic = [&](double r) { return Ti - (Ti - Tinf) * std::log(r / ri) / denom; };
+  const double q = (Ti - Tinf) / (std::log(ro / ri) / (2.0 * pi * k) + 1.0 / (2.0 * pi * ro * h));
+  Problem pb;
+  pb.materials["body"] = {k, 0.0, {}};
+  BoundaryCondition inner;
+  inner.kind = BoundaryCondition::Kind::temperature;
+  inner.temperature_K = Ti;
+  BoundaryCondition outer;
+  outer.kind = BoundaryCondition::Kind::convection;
+  outer.heat_transfer_W_per_m2K = h;
+  outer.temperature_K = Tinf;
+  pb.boundaries = {{"inner", inner}, {"outer", outer}};
+  Mesh m = Mesh::annulus(ri, ro, 32, 1);
+  m.refine_globally(2);
+  Options o;
+  o.degree = 2;
+  const Solution s = solve_steady(m, pb, o);
+  const double rise = Ti - analytic(ro);
+  // Points just inside the curved surfaces (the Q2 mapping approximates the circles).
+  for (double r : {ri * (1.0 + 1e-4), 0.5 * (ri + ro), ro * (1.0 - 1e-4)})
+    for (double phi : {0.1, 1.3, 4.0}) {
+      const double T = s.at({r * std::cos(phi), r * std::sin(phi), 0.0});
+      EXPECT_LT(std::abs(T - analytic(r)), 1e-4 * rise) << r << " " << phi;
+    }
+  EXPECT_NEAR(s.boundary_outflow_W.at("outer") / q, 1.0, 1e-4);
+  EXPECT_NEAR(-s.boundary_outflow_W.at("inner") / q, 1.0, 1e-4);
+  // Heat in = heat out: what the fixed inner surface supplies leaves by convection.
+  EXPECT_LT(std::abs(s.boundary_outflow_W.at("outer") + s.boundary_outflow_W.at("inner")) / q, 1e-9);
+  EXPECT_NEAR(s.surfaces.at("outer").mean_K, analytic(ro), 1e-4 * rise);
+}
+
+// A slab with a fixed temperature on one side and convection plus radiation on the other (Picard on the
+// linearised radiation): the surface temperature solves k (T_L - T_R) / L = h (T_R - T_a) + eps sigma (T_R^4 - T_a^4).
+TEST(Fem, RadiatingSlabMatchesItsScalarSolution) {
+  const double L = 0.01, k = 20.0, h = 10.0, eps = 0.8, TL = 600.0, Ta = 300.0, sigma = 5.670374419e-8;
+  double lo = Ta, hi = TL;
+  for (int i = 0; i < 200; ++i) {
+    const double T = 0.5 * (lo + hi);
+    const double r = k * (TL - T) / L - h * (T - Ta) - eps * sigma * (T * T * T * T - Ta * Ta * Ta * Ta);
+    (r > 0.0 ? lo : hi) = T;
+  }
+  const double TR = 0.5 * (lo + hi);
+  Problem pb;
+  pb.materials["body"] = {k, 0.0, {}};
+  BoundaryCondition left;
+  left.kind = BoundaryCondition::Kind::temperature;
+  left.temperature_K = TL;
+  BoundaryCondition right;
+  right.kind = BoundaryCondition::Kind::convection;
+  right.heat_transfer_W_per_m2K = h;
+  right.emissivity = eps;
+  right.temperature_K = Ta;
+  pb.boundaries = {{"left", left}, {"right", right}};
+  const Mesh m = Mesh::rectangle(Geometry::planar, 0.0, L, 0.0, 0.002, 8, 2);
+  const Solution s = solve_steady(m, pb);
+  EXPECT_NEAR(s.at({L, 0.001, 0.0}), TR, 1e-5);
+  EXPECT_GT(s.picard_iterations, 2);
+  EXPECT_LT(std::abs(s.boundary_outflow_W.at("right") + s.boundary_outflow_W.at("left")) /
+                s.boundary_outflow_W.at("right"),
+            1e-6);
+}
+
+// Heat generated inside leaves through the boundaries to the solver tolerance (SSOR, AMG and direct agree).
+TEST(Fem, EnergyBalanceHoldsForEverySolver) {
+  Problem pb;
+  pb.materials["body"] = {45.0, 2e6, {}};
+  BoundaryCondition conv;
+  conv.kind = BoundaryCondition::Kind::convection;
+  conv.heat_transfer_W_per_m2K = 500.0;
+  conv.temperature_K = 313.15;
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_K = 313.15;
+  pb.boundaries = {{"top", conv}, {"right", conv}, {"bottom", fixed}};
+  const Mesh m = Mesh::rectangle(Geometry::axisymmetric, 0.0, 0.01, 0.0, 0.02, 20, 40);
+  double T_ref = 0.0;
+  for (auto solver : {Options::Solver::direct, Options::Solver::cg_ssor, Options::Solver::cg_amg}) {
+    Options o;
+    o.solver = solver;
+    o.degree = 2;
+    const Solution s = solve_steady(m, pb, o);
+    EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+    EXPECT_NEAR(s.heat_generated_W, 2e6 * pi * 0.01 * 0.01 * 0.02, 1e-9 * 2e6 * pi * 0.01 * 0.01 * 0.02);
+    const double T = s.bodies.at("body").max_K;
+    if (T_ref == 0.0) T_ref = T;
+    EXPECT_NEAR(T, T_ref, 1e-8 * (T_ref - 313.15));
+  }
+}
+
+// A boundary condition on a surface the mesh does not have names it and lists the surfaces; a body without material
+// is refused.
+TEST(Fem, RefusesUnknownSurfacesAndBodiesWithoutMaterial) {
+  const Mesh m = Mesh::rectangle(Geometry::planar, 0.0, 1.0, 0.0, 1.0, 2, 2);
+  Problem pb;
+  pb.materials["body"] = {1.0, 0.0, {}};
+  BoundaryCondition bc;
+  pb.boundaries["outer_raceway"] = bc;
+  try {
+    (void)solve_steady(m, pb);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("outer_raceway"), std::string::npos) << what;
+    EXPECT_NE(what.find("left"), std::string::npos) << what;
+  }
+  Problem none;
+  EXPECT_THROW((void)solve_steady(m, none), InputError);
+}
