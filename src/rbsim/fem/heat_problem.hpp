@@ -57,6 +57,8 @@ public:
   static Mesh from_gmsh(const std::string& path, Geometry g);
 
   void refine_globally(int times);
+  /// Moves the cells whose centre satisfies `inside` into the body `name` (a new body, or an existing one).
+  void assign_body(const std::string& name, const std::function<bool(const Point& centre)>& inside);
   [[nodiscard]] Geometry geometry() const;
   [[nodiscard]] int dimension() const;
   [[nodiscard]] std::size_t cells() const;
@@ -110,6 +112,10 @@ public:
   [[nodiscard]] double l2_error(const Field& exact) const;
   /// ParaView file: temperature (K and degC) and body ids.
   void write_vtu(const std::string& path) const;
+  /// The mesh's vertices with their temperatures, the cells (vertex numbers in deal.II's lexicographic order, body
+  /// id) and the boundary faces (cell, face number, boundary id), as JSON: for an independent solver on the same mesh
+  /// (tests/fem/calculix_crosscheck.py).
+  void write_exchange(const std::string& path) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl;

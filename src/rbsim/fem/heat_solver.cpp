@@ -20,6 +20,8 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <mpi.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -79,6 +81,7 @@ struct Solution::Impl {
   [[nodiscard]] virtual double at(const Point& p) const = 0;
   [[nodiscard]] virtual double l2_error(const Field& exact) const = 0;
   virtual void write_vtu(const std::string& path) const = 0;
+  virtual void write_exchange(const std::string& path) const = 0;
 };
 
 namespace {
@@ -132,6 +135,45 @@ template <int dim> struct SolutionData : Solution::Impl {
       if (!os) throw ModelError("fem: cannot write " + path);
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ModelError("fem: cannot write " + path);
+  }
+
+  void write_exchange(const std::string& path) const override {
+    // Vertex temperatures from the field (exact at vertices for Lagrange elements).
+    std::vector<double> vertex_T(tria->n_vertices(), 0.0);
+    for (const auto& cell : dof.active_cell_iterators())
+      for (const auto v : cell->vertex_indices()) vertex_T[cell->vertex_index(v)] = T[cell->vertex_dof_index(v, 0)];
+    nlohmann::json j;
+    j["dimension"] = dim;
+    j["degree"] = degree;
+    nlohmann::json nodes = nlohmann::json::array(), cells = nlohmann::json::array(), faces = nlohmann::json::array();
+    for (unsigned v = 0; v < tria->n_vertices(); ++v) {
+      const auto& p = tria->get_vertices()[v];
+      nlohmann::json xyz = nlohmann::json::array();
+      for (int d = 0; d < dim; ++d) xyz.push_back(p[d]);
+      nodes.push_back(xyz);
+    }
+    unsigned index = 0;
+    for (const auto& cell : tria->active_cell_iterators()) {
+      nlohmann::json c = {{"body", static_cast<int>(cell->material_id())}};
+      for (const auto v : cell->vertex_indices()) c["vertices"].push_back(cell->vertex_index(v));
+      cells.push_back(c);
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary()) {
+          nlohmann::json face = {
+              {"cell", index}, {"face", f}, {"boundary", static_cast<int>(cell->face(f)->boundary_id())}};
+          for (unsigned v = 0; v < cell->face(f)->n_vertices(); ++v)
+            face["vertices"].push_back(cell->face(f)->vertex_index(v));
+          faces.push_back(face);
+        }
+      ++index;
+    }
+    j["nodes"] = nodes;
+    j["node_temperature_K"] = vertex_T;
+    j["cells"] = cells;
+    j["boundary_faces"] = faces;
+    std::ofstream os(path);
+    if (!os) throw ModelError("fem: cannot write " + path);
+    os << j.dump() << '\n';
   }
 };
 
@@ -445,6 +487,7 @@ Solution& Solution::operator=(Solution&&) noexcept = default;
 double Solution::at(const Point& p) const { return impl->at(p); }
 double Solution::l2_error(const Field& exact) const { return impl->l2_error(exact); }
 void Solution::write_vtu(const std::string& path) const { impl->write_vtu(path); }
+void Solution::write_exchange(const std::string& path) const { impl->write_exchange(path); }
 
 Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& options) {
   const Mesh::Impl& m = mesh.impl();

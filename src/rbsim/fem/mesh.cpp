@@ -1,6 +1,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 
+#include <algorithm>
 #include <fstream>
 #include <gmsh.h>
 
@@ -104,6 +105,35 @@ Mesh Mesh::from_gmsh(const std::string& path, Geometry g) {
 void Mesh::refine_globally(int times) {
   if (impl_->tria2) impl_->tria2->refine_global(static_cast<unsigned>(times));
   if (impl_->tria3) impl_->tria3->refine_global(static_cast<unsigned>(times));
+}
+
+void Mesh::assign_body(const std::string& name, const std::function<bool(const Point& centre)>& inside) {
+  int id = 0;
+  if (const auto it = impl_->body_ids.find(name); it != impl_->body_ids.end()) {
+    id = it->second;
+  } else {
+    for (const auto& [n, k] : impl_->body_ids) id = std::max(id, k + 1);
+    impl_->body_ids[name] = id;
+  }
+  const auto apply = [&](auto& tria) {
+    for (auto& cell : tria.active_cell_iterators()) {
+      const auto c = cell->center();
+      Point p{0.0, 0.0, 0.0};
+      for (unsigned d = 0; d < c.dimension; ++d) p[d] = c[d];
+      if (inside(p)) cell->set_material_id(static_cast<dealii::types::material_id>(id));
+    }
+  };
+  if (impl_->tria2) apply(*impl_->tria2);
+  if (impl_->tria3) apply(*impl_->tria3);
+  // A body left without cells is dropped: every listed body has a material to find.
+  std::map<int, bool> used;
+  const auto mark = [&](auto& tria) {
+    for (auto& cell : tria.active_cell_iterators()) used[static_cast<int>(cell->material_id())] = true;
+  };
+  if (impl_->tria2) mark(*impl_->tria2);
+  if (impl_->tria3) mark(*impl_->tria3);
+  for (auto it = impl_->body_ids.begin(); it != impl_->body_ids.end();)
+    it = used.count(it->second) ? std::next(it) : impl_->body_ids.erase(it);
 }
 
 Geometry Mesh::geometry() const { return impl_->geometry; }
