@@ -117,7 +117,8 @@ include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii (release) and d
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 add_library(rbsim_fem
   src/rbsim/fem/mesh.cpp
-  src/rbsim/fem/heat_solver.cpp)
+  src/rbsim/fem/heat_solver.cpp
+  src/rbsim/fem/gmsh_geometry.cpp)
 target_include_directories(rbsim_fem SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(rbsim_fem PUBLIC rbsim PRIVATE ${DEAL_II_TARGET_RELEASE} ${GMSH_LIBRARY} rbsim_warnings)
 

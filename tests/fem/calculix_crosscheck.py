@@ -121,8 +121,10 @@ def main():
             failed |= not ok
             print(f"{name}: {len(T_rb)} nodes, rise {rise:.3f} K, max |T_ccx - T_rbsim| = {worst:.3e} K "
                   f"({100 * worst / rise:.5f} % of the rise) {'ok' if ok else 'FAIL'}; "
-                  f"rbsim {t_rbsim:.2f} s (whole program), ccx {t_ccx:.2f} s; rbsim energy imbalance "
-                  f"{d['energy_imbalance_relative']:.1e}")
+                  f"rbsim {t_rbsim:.2f} s (whole program; solve_steady {d['timing_s']['solve_steady']:.2f} s: "
+                  f"setup {d['timing_s']['setup']:.2f}, assembly {d['timing_s']['assemble']:.2f}, AMG-CG "
+                  f"{d['timing_s']['solve']:.2f} in {d['cg_iterations']} iterations), ccx {t_ccx:.2f} s; rbsim "
+                  f"energy imbalance {d['energy_imbalance_relative']:.1e}")
     return 1 if failed else 0
 
 

@@ -2,6 +2,7 @@
 // convection, heat flux and volumetric heat) with rbsim's FEM on Q1 elements and writes the mesh, the boundary
 // conditions and the nodal temperatures for tests/fem/calculix_crosscheck.py, which solves the same mesh with
 // CalculiX. Usage: fem_crosscheck planar|axisymmetric|solid OUT.json
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -58,8 +59,10 @@ int main(int argc, char** argv) {
     pb.materials = {{"ring", {45.0, 2e5, {}}}, {"housing", {160.0, 0.0, {}}}};
     pb.boundaries = {
         {"left", flux(1e4)}, {"right", film(60.0, 298.15)}, {"bottom", fixed(313.15)}, {"top", film(20.0, 298.15)}};
-  } else if (which == "solid") {
-    mesh = Mesh::box(0.02, 0.02, 0.02, 12);
+  } else if (which.rfind("solid", 0) == 0) {
+    // "solid" (12 cells per edge) or "solid:N" (N per edge: the benchmark of docs/performance.md).
+    const int n = which.size() > 6 ? std::stoi(which.substr(6)) : 12;
+    mesh = Mesh::box(0.02, 0.02, 0.02, n);
     mesh.assign_body("steel", [](const Point& c) { return c[0] < 0.01; });
     mesh.assign_body("body", [](const Point& c) { return c[0] >= 0.01; });
     pb.materials = {{"steel", {15.0, 1e6, {}}}, {"body", {45.0, 0.0, {}}}};
@@ -70,7 +73,9 @@ int main(int argc, char** argv) {
   }
   Options o;
   o.degree = 1;
+  const auto t0 = std::chrono::steady_clock::now();
   const Solution s = solve_steady(mesh, pb, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string mesh_file = std::string(argv[2]) + ".mesh";
   s.write_exchange(mesh_file);
   std::ifstream in(mesh_file);
@@ -98,6 +103,8 @@ int main(int argc, char** argv) {
     j["boundaries"][std::to_string(id)] = b;
   }
   j["energy_imbalance_relative"] = s.energy_imbalance_relative;
+  j["timing_s"] = {{"setup", s.setup_s}, {"assemble", s.assemble_s}, {"solve", s.solve_s}, {"solve_steady", wall}};
+  j["cg_iterations"] = s.linear_iterations;
   std::ofstream(argv[2]) << j.dump() << '\n';
   return 0;
 }

@@ -9,6 +9,7 @@
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/fem/heat_problem.hpp"
 
 using namespace rbsim;
@@ -249,4 +250,62 @@ TEST(Fem, RefusesUnknownSurfacesAndBodiesWithoutMaterial) {
   }
   Problem none;
   EXPECT_THROW((void)solve_steady(m, none), InputError);
+}
+
+// A mesh whose solve would not fit in memory is refused before it is built, with the estimate.
+TEST(Fem, RefusesAMeshThatWouldExceedMemory) {
+  try {
+    (void)Mesh::box(1.0, 1.0, 1.0, 2000); // 8e9 cells
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("fem.mesh_size"), std::string::npos) << what;
+    EXPECT_NE(what.find("GB"), std::string::npos) << what;
+  }
+  EXPECT_GT(estimated_memory_bytes(500000, 3, 1), 1e8); // ~0.6 GB for P0's 500 k nodes on Q1
+  EXPECT_LT(estimated_memory_bytes(500000, 3, 1), 2e9);
+}
+
+// The Gmsh cross-section of P0's needle bearing: every needle and both contact films of each are named bodies, the
+// free surfaces named boundaries; the films have the contact width 2b and the modelled thickness t; heat put into
+// the films leaves through the convected surfaces (energy balance), and the films are the hottest bodies.
+TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
+  NeedleSectionSpec spec;
+  spec.shaft_radius_m = 7.305e-3;
+  spec.pitch_radius_m = 8.305e-3;
+  spec.needle_diameter_m = 2e-3;
+  spec.outer_raceway_radius_m = 9.305e-3;
+  spec.outer_radius_m = 12e-3;
+  spec.needles = 26;
+  spec.inner_half_width_m.assign(26, 25e-6);
+  spec.outer_half_width_m.assign(26, 28e-6);
+  const std::string path = testing::TempDir() + "/p0_section.msh";
+  const NeedleSection sec = needle_bearing_section(spec, path);
+  EXPECT_EQ(sec.mesh.body_ids().size(), 3u + 2u * 26u);
+  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface"})
+    EXPECT_EQ(sec.mesh.boundary_ids().count(b), 1u) << b;
+  // Film area as meshed: 2 b t plus the raceway's sagitta under the flat, b^3 / (3 r) (inner +0.7 %, outer -0.7 %).
+  const double t = spec.film_thickness_m, ri = spec.shaft_radius_m, ro = spec.outer_raceway_radius_m;
+  const double bi = 25e-6, bo = 28e-6;
+  EXPECT_NEAR(sec.mesh.body_measure("inner_contact_3") / (2.0 * bi * t + bi * bi * bi / (3.0 * ri)), 1.0, 0.03);
+  EXPECT_NEAR(sec.mesh.body_measure("outer_contact_3") / (2.0 * bo * t - bo * bo * bo / (3.0 * ro)), 1.0, 0.03);
+  Problem pb;
+  double heat = 0.0;
+  for (const auto& [name, id] : sec.mesh.body_ids()) {
+    const bool film = name.find("contact") != std::string::npos;
+    const int j = film ? std::stoi(name.substr(name.rfind('_') + 1)) : 0;
+    const double W = film ? 0.01 * (1 + j % 5) : 0.0; // per metre of depth
+    pb.materials[name] = {film ? 0.5 : 40.0, film ? W / sec.mesh.body_measure(name) : 0.0, {}};
+    heat += W;
+  }
+  BoundaryCondition oil;
+  oil.kind = BoundaryCondition::Kind::convection;
+  oil.heat_transfer_W_per_m2K = 800.0;
+  oil.temperature_K = 313.15;
+  for (const auto& [name, id] : sec.mesh.boundary_ids()) pb.boundaries[name] = oil;
+  const Solution s = solve_steady(sec.mesh, pb);
+  EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+  EXPECT_GT(s.bodies.at("inner_contact_4").max_K, s.bodies.at("needles").max_K);
+  EXPECT_GT(s.bodies.at("needles").min_K, 313.15);
 }

@@ -64,6 +64,9 @@ public:
   [[nodiscard]] std::size_t cells() const;
   [[nodiscard]] const std::map<std::string, int>& boundary_ids() const;
   [[nodiscard]] const std::map<std::string, int>& body_ids() const;
+  /// Volume of a body as meshed (m^3; planar: area per metre of depth, m^2; axisymmetric: the solid of revolution),
+  /// for heat densities that integrate exactly to the intended power.
+  [[nodiscard]] double body_measure(const std::string& name) const;
 
   struct Impl;
   [[nodiscard]] Impl& impl() const { return *impl_; }
@@ -84,6 +87,14 @@ struct Options {
   int max_picard = 50;               ///< temperature-dependent h and radiation
   double picard_tolerance_K = 1e-6;
 };
+
+/// Memory (bytes) the solve of `dofs` unknowns needs: the two matrices on the element's stencil, the AMG hierarchy
+/// and the vectors (docs/theory/fem.md, "Limits").
+double estimated_memory_bytes(std::size_t dofs, int dimension, int degree);
+/// Unknowns of Lagrange elements of `degree` on `cells` quadrilaterals/hexahedra (structured estimate).
+std::size_t estimated_dofs(std::size_t cells, int dimension, int degree);
+/// Refuses (InputError naming `key`) a problem whose estimate exceeds 80 % of this machine's physical memory.
+void check_memory(std::size_t dofs, int dimension, int degree, const std::string& key);
 
 struct RangeStats {
   double min_K = 0.0, max_K = 0.0, mean_K = 0.0;

@@ -216,6 +216,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   data->dof.reinit(tria);
   data->dof.distribute_dofs(*data->fe);
   const auto n = data->dof.n_dofs();
+  check_memory(n, dim, o.degree, "fem.degree"); // before the matrices are allocated
 
   AffineConstraints<double> constraints;
   DoFTools::make_hanging_node_constraints(data->dof, constraints);

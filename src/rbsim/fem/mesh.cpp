@@ -1,7 +1,11 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gmsh.h>
 
@@ -28,6 +32,8 @@ Mesh::Mesh(Mesh&&) noexcept = default;
 Mesh& Mesh::operator=(Mesh&&) noexcept = default;
 
 Mesh Mesh::rectangle(Geometry g, double x0, double x1, double y0, double y1, int nx, int ny) {
+  check_memory(estimated_dofs(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 2, 1), 2, 1,
+               "fem.mesh_size");
   if (g == Geometry::solid) throw ModelError("fem: a rectangle is a 2D (planar or axisymmetric) domain");
   if (g == Geometry::axisymmetric && x0 < 0.0) throw ModelError("fem: an axisymmetric domain has r >= 0");
   Mesh m;
@@ -44,6 +50,8 @@ Mesh Mesh::rectangle(Geometry g, double x0, double x1, double y0, double y1, int
 }
 
 Mesh Mesh::box(double a, double b, double c, int n) {
+  const auto cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+  check_memory(estimated_dofs(cells, 3, 1), 3, 1, "fem.mesh_size");
   Mesh m;
   m.impl_->geometry = Geometry::solid;
   m.impl_->tria3 = std::make_unique<dealii::Triangulation<3>>();
@@ -102,7 +110,37 @@ Mesh Mesh::from_gmsh(const std::string& path, Geometry g) {
   return m;
 }
 
+std::size_t estimated_dofs(std::size_t cells, int dimension, int degree) {
+  // Structured: (degree^dim) unknowns per cell plus the boundary layer, bounded by one row and column more.
+  const double per_cell = std::pow(static_cast<double>(degree), dimension);
+  const double side = std::pow(static_cast<double>(cells), 1.0 / dimension);
+  return static_cast<std::size_t>(per_cell * static_cast<double>(cells) +
+                                  dimension * std::pow(side + 1.0, dimension - 1) * degree + 1.0);
+}
+
+double estimated_memory_bytes(std::size_t dofs, int dimension, int degree) {
+  // Row length of the stencil (2p + 1)^dim; 12 bytes per entry (value + column) in K and in the unconstrained copy,
+  // 4 in the sparsity pattern, the AMG hierarchy ~1.5 matrices; ten vectors.
+  const double row = std::pow(2.0 * degree + 1.0, dimension);
+  return static_cast<double>(dofs) * (row * (2.0 * 12.0 + 4.0 + 1.5 * 12.0) + 10.0 * 8.0);
+}
+
+void check_memory(std::size_t dofs, int dimension, int degree, const std::string& key) {
+  const double need = estimated_memory_bytes(dofs, dimension, degree);
+  const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (need > 0.8 * have) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%zu unknowns would need about %.1f GB, more than 80 %% of this machine's %.1f GB: use a coarser "
+                  "mesh",
+                  dofs, need / 1e9, have / 1e9);
+    throw InputError(key, text);
+  }
+}
+
 void Mesh::refine_globally(int times) {
+  const std::size_t after = cells() * static_cast<std::size_t>(std::pow(2.0, dimension() * times));
+  check_memory(estimated_dofs(after, dimension(), 1), dimension(), 1, "fem.refinements");
   if (impl_->tria2) impl_->tria2->refine_global(static_cast<unsigned>(times));
   if (impl_->tria3) impl_->tria3->refine_global(static_cast<unsigned>(times));
 }
@@ -134,6 +172,20 @@ void Mesh::assign_body(const std::string& name, const std::function<bool(const P
   if (impl_->tria3) mark(*impl_->tria3);
   for (auto it = impl_->body_ids.begin(); it != impl_->body_ids.end();)
     it = used.count(it->second) ? std::next(it) : impl_->body_ids.erase(it);
+}
+
+double Mesh::body_measure(const std::string& name) const {
+  const auto it = impl_->body_ids.find(name);
+  if (it == impl_->body_ids.end()) throw InputError("fem.bodies", "the mesh has no body \"" + name + "\"");
+  double sum = 0.0;
+  const auto add = [&](auto& tria) {
+    for (const auto& cell : tria.active_cell_iterators())
+      if (static_cast<int>(cell->material_id()) == it->second)
+        sum += cell->measure() * (impl_->geometry == Geometry::axisymmetric ? 2.0 * M_PI * cell->center()[0] : 1.0);
+  };
+  if (impl_->tria2) add(*impl_->tria2);
+  if (impl_->tria3) add(*impl_->tria3);
+  return sum;
 }
 
 Geometry Mesh::geometry() const { return impl_->geometry; }

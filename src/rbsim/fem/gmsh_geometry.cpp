@@ -1,0 +1,272 @@
+#include "rbsim/fem/gmsh_geometry.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+
+namespace rbsim::fem {
+
+namespace {
+
+/// Gmsh is a process-wide singleton: initialised for one build, finalised on every exit path.
+struct GmshSession {
+  GmshSession() {
+    gmsh::initialize();
+    gmsh::option::setNumber("General.Terminal", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+enum Tag { shaft = 1, needles = 2, outer_ring = 3, first_contact = 10 };
+enum SurfaceTag { shaft_surface = 1, needle_surface = 2, outer_raceway = 3, outer_surface = 4, end_faces = 5 };
+
+} // namespace
+
+namespace {
+
+/// Geometry, physical groups and mesh inside one Gmsh session; the file is then read by deal.II.
+NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double ri = s.shaft_radius_m, ro = s.outer_raceway_radius_m, R = s.outer_radius_m, D = s.needle_diameter_m;
+  const int Z = s.needles;
+  if (!(ri > 0.0 && ro > ri && R > ro && D > 0.0 && Z >= 1))
+    throw InputError("bearing", "the section needs 0 < shaft radius < outer raceway radius < outer radius and needles");
+  if (!(ro - ri >= D - 1e-12))
+    throw InputError("bearing.radial_clearance", "the needles do not fit between the raceways");
+  if (Z > 1 && 2.0 * s.pitch_radius_m * std::sin(constants::pi / Z) < D)
+    throw InputError("bearing.pitch_diameter", "the needles overlap on the pitch circle");
+  if (!(s.film_thickness_m > 0.0 && s.film_thickness_m < 0.05 * D))
+    throw InputError("fem.film_thickness", "must be positive and small against the needle");
+  const int contacts = first_contact + 2 * Z;
+  if (contacts > 250) throw InputError("bearing.element_count", "at most 120 rolling elements in a section");
+  GmshSession session;
+  namespace occ = gmsh::model::occ;
+  gmsh::model::add("needle_section");
+  const double t = s.film_thickness_m;
+  const auto b_of = [&](const std::vector<double>& v, int j) {
+    return std::max(s.min_half_width_m, j < static_cast<int>(v.size()) ? v[j] : 0.0);
+  };
+  // Needle radius per needle: its two flats (half-widths b_i, b_o) sit the film thickness t off each raceway,
+  // sqrt(Rn^2 - b_i^2) + sqrt(Rn^2 - b_o^2) = ro - ri - 2t (this closes a radial clearance: docs/theory/fem.md).
+  const auto needle_radius = [&](double bi, double bo) {
+    double Rn = 0.5 * (ro - ri) - t;
+    for (int k = 0; k < 50; ++k) {
+      const double f = std::sqrt(Rn * Rn - bi * bi) + std::sqrt(Rn * Rn - bo * bo) - (ro - ri - 2.0 * t);
+      const double df = Rn / std::sqrt(Rn * Rn - bi * bi) + Rn / std::sqrt(Rn * Rn - bo * bo);
+      Rn -= f / df;
+      if (std::abs(f) < 1e-15) break;
+    }
+    return Rn;
+  };
+  const int shaft_disk = occ::addDisk(0.0, 0.0, 0.0, ri, ri);
+  const int ring_outer = occ::addDisk(0.0, 0.0, 0.0, R, R);
+  const int ring_bore = occ::addDisk(0.0, 0.0, 0.0, ro, ro);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{2, ring_outer}}, {{2, ring_bore}}, out, map);
+  const int ring = out.at(0).second;
+  gmsh::vectorpair tools;
+  std::vector<int> needle_tag(Z), inner_film(Z), outer_film(Z);
+  double b_min = 1e9, b_max = 0.0;
+  for (int j = 0; j < Z; ++j) {
+    const double psi = 2.0 * constants::pi * j / Z, c = std::cos(psi), sn = std::sin(psi);
+    const double bi = b_of(s.inner_half_width_m, j), bo = b_of(s.outer_half_width_m, j);
+    b_min = std::min({b_min, bi, bo}), b_max = std::max({b_max, bi, bo});
+    if (!(bi < 0.25 * D && bo < 0.25 * D)) throw InputError("fem.contact_width", "contact half-width too large");
+    const double Rn = needle_radius(bi, bo);
+    // Flats at sqrt(Rn^2 - b^2) from the needle centre, the inner one t above the shaft.
+    const double hi = std::sqrt(Rn * Rn - bi * bi), ho = std::sqrt(Rn * Rn - bo * bo);
+    const double d = ri + t + hi;
+    const int disk = occ::addDisk(d * c, d * sn, 0.0, Rn, Rn);
+    // Caps beyond the flats, cut off the needle (rectangles in the needle's frame, rotated to psi).
+    const int cap_in = occ::addRectangle(d - Rn - 1e-3, -Rn, 0.0, 1e-3 + (Rn - hi), 2.0 * Rn);
+    const int cap_out = occ::addRectangle(d + ho, -Rn, 0.0, 1e-3 + (Rn - ho), 2.0 * Rn);
+    occ::rotate({{2, cap_in}, {2, cap_out}}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, psi);
+    occ::cut({{2, disk}}, {{2, cap_in}, {2, cap_out}}, out, map);
+    needle_tag[j] = out.at(0).second;
+    // Films: from the flat into the raceway, trimmed by the raceway circle (exact conformity on both sides).
+    const double sag_i = bi * bi / ri, sag_o = bo * bo / ro;
+    const int fi = occ::addRectangle(ri - 2.0 * sag_i - 1e-7, -bi, 0.0, (d - hi) - (ri - 2.0 * sag_i - 1e-7), 2.0 * bi);
+    const int fo = occ::addRectangle(d + ho, -bo, 0.0, (ro + 2.0 * sag_o + 1e-7) - (d + ho), 2.0 * bo);
+    occ::rotate({{2, fi}, {2, fo}}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, psi);
+    const int shaft_copy = occ::addDisk(0.0, 0.0, 0.0, ri, ri);
+    occ::cut({{2, fi}}, {{2, shaft_copy}}, out, map);
+    inner_film[j] = out.at(0).second;
+    const int bore_copy = occ::addDisk(0.0, 0.0, 0.0, ro, ro);
+    occ::intersect({{2, fo}}, {{2, bore_copy}}, out, map);
+    outer_film[j] = out.at(0).second;
+    tools.push_back({2, needle_tag[j]});
+    tools.push_back({2, inner_film[j]});
+    tools.push_back({2, outer_film[j]});
+  }
+  // Shared boundaries: one conforming mesh over all bodies.
+  occ::fragment({{2, shaft_disk}, {2, ring}}, tools, out, map);
+  occ::synchronize();
+  const auto pieces = [&](std::size_t k) {
+    std::vector<int> v;
+    for (const auto& [dim, tag] : map.at(k)) v.push_back(tag);
+    return v;
+  };
+  const std::vector<int> shaft_surfaces = pieces(0), ring_surfaces = pieces(1);
+  std::vector<int> needle_surfaces;
+  std::vector<std::vector<int>> inner_films(Z), outer_films(Z);
+  for (int j = 0; j < Z; ++j) {
+    for (int tag : pieces(2 + 3 * j)) needle_surfaces.push_back(tag);
+    inner_films[j] = pieces(3 + 3 * j);
+    outer_films[j] = pieces(4 + 3 * j);
+  }
+  NeedleSection result;
+  // Sizes: the film thickness at the contacts, growing to size_m over ~20 contact widths.
+  std::vector<double> film_curves;
+  for (int j = 0; j < Z; ++j)
+    for (const auto* films : {&inner_films[j], &outer_films[j]})
+      for (int tag : *films) {
+        gmsh::vectorpair boundary;
+        gmsh::model::getBoundary({{2, tag}}, boundary, false, false, false);
+        for (const auto& [dim, c] : boundary) film_curves.push_back(static_cast<double>(c));
+      }
+  const int distance = gmsh::model::mesh::field::add("Distance");
+  gmsh::model::mesh::field::setNumbers(distance, "CurvesList", film_curves);
+  gmsh::model::mesh::field::setNumber(distance, "NumPointsPerCurve", 40); // Gmsh 4.8 name
+  const int threshold = gmsh::model::mesh::field::add("Threshold");
+  gmsh::model::mesh::field::setNumber(threshold, "InField", distance);
+  gmsh::model::mesh::field::setNumber(threshold, "SizeMin", std::min(2.0 * t, 0.5 * b_min));
+  gmsh::model::mesh::field::setNumber(threshold, "SizeMax", s.size_m);
+  gmsh::model::mesh::field::setNumber(threshold, "DistMin", t);
+  gmsh::model::mesh::field::setNumber(threshold, "DistMax", 20.0 * b_max + 10.0 * s.size_m * 0.1);
+  gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.Algorithm", 6); // frontal-Delaunay (8, the quad variant, crashes in Gmsh 4.8)
+  gmsh::option::setNumber("Mesh.RecombineAll", 1);
+  gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 2); // blossom, full-quad
+  gmsh::option::setNumber("Mesh.ElementOrder", 1);
+
+  const bool solid = s.length_m > 0.0;
+  // Body of each surface (and, in 3D, of the volume extruded from it).
+  std::map<int, int> body_of; // entity tag -> physical tag
+  for (int tag : shaft_surfaces) body_of[tag] = shaft;
+  for (int tag : ring_surfaces) body_of[tag] = outer_ring;
+  for (int tag : needle_surfaces) body_of[tag] = needles;
+  for (int j = 0; j < Z; ++j) {
+    for (int tag : inner_films[j]) body_of[tag] = first_contact + j;
+    for (int tag : outer_films[j]) body_of[tag] = first_contact + Z + j;
+  }
+  // Films overlap both neighbours' fragment maps: a film piece wins over shaft, ring and needle.
+  std::map<int, int> body; // final: entity (surface in 2D, volume in 3D) -> physical tag
+  for (const auto& [tag, phys] : body_of) {
+    auto [it, fresh] = body.try_emplace(tag, phys);
+    if (!fresh && phys >= first_contact) it->second = phys;
+  }
+  const int dim = solid ? 3 : 2;
+  if (solid) {
+    // One extrusion of all surfaces keeps the lateral faces of shared edges shared (a conforming hexahedral mesh);
+    // the volumes come out in the order of the input surfaces.
+    gmsh::vectorpair inputs, extruded;
+    std::vector<int> phys_of_input;
+    for (const auto& [surface, phys] : body) {
+      inputs.push_back({2, surface});
+      phys_of_input.push_back(phys);
+    }
+    occ::extrude(inputs, 0.0, 0.0, s.length_m, extruded, {s.layers}, {}, true);
+    occ::synchronize();
+    std::map<int, int> volume_body;
+    std::size_t k = 0;
+    for (const auto& [d, tag] : extruded)
+      if (d == 3 && k < phys_of_input.size()) volume_body[tag] = phys_of_input[k++];
+    if (k != phys_of_input.size()) throw ModelError("fem: the extrusion did not give one volume per surface");
+    body = volume_body;
+  }
+  std::map<int, std::vector<int>> groups;
+  for (const auto& [tag, phys] : body) groups[phys].push_back(tag);
+  const auto name_of_body = [&](int phys) {
+    if (phys == shaft) return std::string("shaft");
+    if (phys == needles) return std::string("needles");
+    if (phys == outer_ring) return std::string("outer_ring");
+    const int j = (phys - first_contact) % Z;
+    return std::string(phys - first_contact < Z ? "inner_contact_" : "outer_contact_") + std::to_string(j);
+  };
+  for (const auto& [phys, tags] : groups) {
+    gmsh::model::addPhysicalGroup(dim, tags, phys);
+    gmsh::model::setPhysicalName(dim, phys, name_of_body(phys));
+  }
+  // External surfaces by their body and radius (3D: the end faces by z).
+  std::map<int, std::vector<int>> surfaces;
+  gmsh::vectorpair boundary_entities;
+  gmsh::model::getEntities(boundary_entities, dim - 1);
+  for (const auto& [d, tag] : boundary_entities) {
+    std::vector<int> up, down;
+    gmsh::model::getAdjacencies(d, tag, up, down);
+    if (up.size() != 1) continue;
+    const auto owner = body.find(up[0]);
+    if (owner == body.end()) continue;
+    // The bounding box tells the raceway bore from the outside diameter (a full circle's centre is the axis) and
+    // the end faces by their constant z.
+    double x0 = 0.0, y0 = 0.0, z0 = 0.0, x1 = 0.0, y1 = 0.0, z1 = 0.0;
+    gmsh::model::getBoundingBox(d, tag, x0, y0, z0, x1, y1, z1);
+    const double reach = std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)});
+    // OpenCASCADE pads bounding boxes by its tolerance (~1e-7 m): compare with a fraction of the length.
+    const double tol = 0.01 * s.length_m;
+    int group = needle_surface;
+    if (solid && z1 - z0 < tol && (std::abs(z0) < tol || std::abs(z1 - s.length_m) < tol))
+      group = end_faces;
+    else if (owner->second == shaft)
+      group = shaft_surface;
+    else if (owner->second == outer_ring)
+      group = reach < 0.5 * (ro + R) ? outer_raceway : outer_surface;
+    else if (owner->second >= first_contact)
+      group = owner->second - first_contact < Z ? shaft_surface : outer_raceway; // the film's short sides
+    surfaces[group].push_back(tag);
+  }
+  const char* surface_names[] = {"", "shaft_surface", "needle_surface", "outer_raceway", "outer_surface", "end_faces"};
+  for (const auto& [group, tags] : surfaces) {
+    gmsh::model::addPhysicalGroup(dim - 1, tags, group);
+    gmsh::model::setPhysicalName(dim - 1, group, surface_names[group]);
+  }
+  // Film sizes (for volumetric heat), from the geometry.
+  result.inner_contact_size.assign(Z, 0.0);
+  result.outer_contact_size.assign(Z, 0.0);
+  for (const auto& [tag, phys] : body) {
+    if (phys < first_contact) continue;
+    double mass = 0.0;
+    occ::getMass(dim, tag, mass);
+    const int k = phys - first_contact;
+    (k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) += mass;
+  }
+  gmsh::model::mesh::generate(dim);
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords, parametric;
+  gmsh::model::mesh::getNodes(node_tags, coords, parametric);
+  result.nodes = node_tags.size();
+  check_memory(result.nodes, dim, 1, "fem.mesh_size");
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(msh_path);
+  result.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+} // namespace
+
+NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path) {
+  NeedleSection section;
+  try {
+    section = build_section(spec, msh_path);
+  } catch (const std::string& gmsh_error) { // Gmsh reports its errors as strings
+    throw ModelError("fem: Gmsh failed building the needle-bearing section: " + gmsh_error);
+  }
+  section.mesh = Mesh::from_gmsh(msh_path, spec.length_m > 0.0 ? Geometry::solid : Geometry::planar);
+  return section;
+}
+
+} // namespace rbsim::fem

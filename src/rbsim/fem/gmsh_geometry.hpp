@@ -1,0 +1,42 @@
+#pragma once
+// Geometry and meshes of bearings built with the Gmsh C++ API on its OpenCASCADE kernel from the case's dimensions
+// (docs/theory/fem.md, "Geometry"): no CAD file is needed. Physical groups name every body and surface so that the
+// boundary conditions are assigned by name.
+#include <string>
+#include <vector>
+
+#include "rbsim/fem/heat_problem.hpp"
+
+namespace rbsim::fem {
+
+/// Cross-section of a full-complement needle (or roller) bearing: solid shaft, every needle, the outer ring. Each
+/// needle-raceway contact is resolved as a thin film body of the contact width 2b (from the mechanics) between a flat
+/// of the needle and the raceway: it carries the contact's heat and, as a thin layer, the oil film's conductance
+/// (docs/theory/fem.md, "Geometry").
+struct NeedleSectionSpec {
+  double shaft_radius_m = 0.0, pitch_radius_m = 0.0, needle_diameter_m = 0.0;
+  double outer_raceway_radius_m = 0.0, outer_radius_m = 0.0;
+  int needles = 0;
+  std::vector<double> inner_half_width_m, outer_half_width_m; ///< Hertz b per needle (0 or absent: the floor)
+  double min_half_width_m = 5e-6;                             ///< meshing floor for unloaded contacts
+  double size_m = 0.4e-3;                                     ///< element size away from the contacts
+  double film_thickness_m = 2e-6; ///< modelled thickness t of the contact film bodies (conductivity scaled to it)
+  double length_m = 0.0;          ///< > 0: the section extruded to a 3D model of this axial length (hexahedra)
+  int layers = 16;                ///< axial element layers of the 3D model
+};
+
+/// Names of the section's bodies and surfaces: bodies "shaft", "needles", "outer_ring", "inner_contact_J" and
+/// "outer_contact_J" (J = 0 .. Z-1, needle J at azimuth 2 pi J / Z from +x); surfaces "shaft_surface",
+/// "needle_surface", "outer_raceway", "outer_surface" and, in 3D, "end_faces".
+struct NeedleSection {
+  Mesh mesh;
+  std::vector<double> inner_contact_size, outer_contact_size; ///< film body area (m^2, 2D) or volume (m^3, 3D)
+  std::size_t nodes = 0;
+  double mesh_s = 0.0; ///< geometry and meshing wall time
+};
+
+/// Builds and meshes the section (quadrilaterals in 2D by recombination, hexahedra by extrusion in 3D), writing the
+/// Gmsh file to `msh_path` on the way. Throws InputError for inconsistent dimensions.
+NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path);
+
+} // namespace rbsim::fem
