@@ -18,6 +18,9 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii (release) and deal.ii.g with their dependencies
+find_library(GMSH_LIBRARY gmsh REQUIRED)
 
 add_library(rbsim_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false -Wrestrict positives inside libstdc++ string concatenation at -O3
@@ -110,17 +113,18 @@ target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::
                                    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixsparse_shared
                                    SUNDIALS::sunlinsolklu_shared rbsim_warnings)
 
-# Finite elements (docs/theory/fem.md) on deal.II 9.4 and Gmsh, in their own library: only its sources compile the
-# deal.II headers (slow), the rest of rbsim sees plain data (fem/heat_problem.hpp).
-find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
-include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii (release) and deal.ii.g with their dependencies
-find_library(GMSH_LIBRARY gmsh REQUIRED)
-add_library(rbsim_fem
-  src/rbsim/fem/mesh.cpp
-  src/rbsim/fem/heat_solver.cpp
-  src/rbsim/fem/gmsh_geometry.cpp)
-target_include_directories(rbsim_fem SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
-target_link_libraries(rbsim_fem PUBLIC rbsim PRIVATE ${DEAL_II_TARGET_RELEASE} ${GMSH_LIBRARY} rbsim_warnings)
+# Finite elements (docs/theory/fem.md) on deal.II 9.4 and Gmsh: only the fem sources see deal.II's headers (as system
+# headers, slow to compile); the rest of rbsim uses plain data (fem/heat_problem.hpp).
+set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp)
+target_sources(rbsim PRIVATE ${RBSIM_FEM_SOURCES})
+set(RBSIM_DEAL_II_SYSTEM_INCLUDES "")
+foreach(dir IN LISTS DEAL_II_INCLUDE_DIRS)
+  if(NOT dir STREQUAL "/usr/include") # an -isystem /usr/include breaks libstdc++'s #include_next
+    list(APPEND RBSIM_DEAL_II_SYSTEM_INCLUDES "-isystem${dir}")
+  endif()
+endforeach()
+set_source_files_properties(${RBSIM_FEM_SOURCES} PROPERTIES COMPILE_OPTIONS "${RBSIM_DEAL_II_SYSTEM_INCLUDES}")
+target_link_libraries(rbsim PRIVATE ${DEAL_II_TARGET_RELEASE} ${GMSH_LIBRARY})
 
 add_executable(rbsim_cli apps/rbsim/main.cpp)
 set_target_properties(rbsim_cli PROPERTIES OUTPUT_NAME rbsim)

@@ -16,11 +16,11 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_bearing_networks.cpp verification/test_slip.cpp
             verification/test_dynamics.cpp verification/test_ball_dynamics.cpp)
 add_executable(fem_tests verification/test_fem.cpp)
-target_link_libraries(fem_tests PRIVATE rbsim_fem rbsim GTest::gtest_main rbsim_warnings)
+target_link_libraries(fem_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
 gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60)
 # The same meshes and boundary conditions solved by CalculiX (calculix-ccx): within 0.5 % of the temperature rise.
 add_executable(fem_crosscheck fem/fem_crosscheck.cpp)
-target_link_libraries(fem_crosscheck PRIVATE rbsim_fem rbsim nlohmann_json::nlohmann_json rbsim_warnings)
+target_link_libraries(fem_crosscheck PRIVATE rbsim nlohmann_json::nlohmann_json rbsim_warnings)
 add_test(NAME verification.fem_against_calculix
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fem/calculix_crosscheck.py $<TARGET_FILE:fem_crosscheck>)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp

@@ -37,22 +37,48 @@ double contact_conductance(const BearingGeometry& g, const QuasiStaticResult& st
   return G;
 }
 
-namespace {
-
-/// Free convection of a horizontal cylinder (the rotating-cylinder correlation of P2 Table 1 at Re = 0) or forced
-/// convection while it rotates, for a temperature-dependent conductance to ambient air.
-double cylinder_air_conductance(double Ts, double Tamb, double diameter, double area, double speed_rad_s) {
+double cylinder_air_coefficient(double Ts, double Tamb, double diameter, double speed_rad_s) {
   const double Tf = 0.5 * (Ts + Tamb);
   const AirProperties air = air_properties(Tf);
   const double Re = std::abs(speed_rad_s) * diameter * diameter / (2.0 * air.kinematic_viscosity);
   const double Gr = grashof(air.expansion, Ts - Tamb, diameter, air.kinematic_viscosity);
   const double Nu = Re > 1e2 ? rotating_cylinder(Re).value : rotating_cylinder_mixed(Re, Gr, air.prandtl).value;
-  return Nu * air.conductivity / diameter * area;
+  return Nu * air.conductivity / diameter;
+}
+
+namespace {
+
+/// Free convection of a horizontal cylinder (the rotating-cylinder correlation of P2 Table 1 at Re = 0) or forced
+/// convection while it rotates, for a temperature-dependent conductance to ambient air.
+double cylinder_air_conductance(double Ts, double Tamb, double diameter, double area, double speed_rad_s) {
+  return cylinder_air_coefficient(Ts, Tamb, diameter, speed_rad_s) * area;
 }
 
 void note(std::vector<std::string>* warnings, const CorrelationResult& c) {
   if (!c.warning.empty() && warnings != nullptr) warnings->push_back(c.warning);
 }
+
+} // namespace
+
+std::array<double, 3> oil_flat_plate_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
+                                                  std::vector<std::string>* warnings) {
+  // P0 eq. 20: V_x = (pi/60) n_r D_x with the element set's revolution speed n_r and D_x the raceway diameter
+  // (inner, outer) or the pitch diameter (elements).
+  const double Dw = g.element_diameter_m, dm = g.pitch_diameter_m;
+  const double gamma = Dw / dm;
+  const double cage = 0.5 * (in.inner_speed_rad_s * (1.0 - gamma) + in.outer_speed_rad_s * (1.0 + gamma));
+  const double Dx[3] = {g.inner_raceway_diameter_m(), dm, g.outer_raceway_diameter_m()};
+  std::array<double, 3> h{};
+  for (int s = 0; s < 3; ++s) {
+    const double V = std::max(std::abs(cage) * 0.5 * Dx[s], 1e-6);
+    const CorrelationResult c = flat_plate_laminar(V, Dx[s], in.oil_conductivity, in.oil_kinematic_viscosity, in.oil_prandtl);
+    note(warnings, c);
+    h[s] = c.value;
+  }
+  return h;
+}
+
+namespace {
 
 /// Oil convection of the wetted surfaces (inner raceway, elements, outer raceway), W/K for all bearings.
 void add_oil_convection(ThermalNetwork& net, int oil, const BearingGeometry& g, const BearingNetworkInputs& in,
@@ -68,18 +94,8 @@ void add_oil_convection(ThermalNetwork& net, int oil, const BearingGeometry& g, 
   const char* labels[3] = {"oil convection, inner raceway", "oil convection, elements",
                            "oil convection, outer raceway"};
   if (in.oil_convection == OilConvection::flat_plate) {
-    // P0 eq. 20: V_x = (pi/60) n_r D_x with the element set's revolution speed n_r and D_x the raceway diameter
-    // (inner, outer) or the pitch diameter (elements).
-    const double gamma = Dw / dm;
-    const double cage = 0.5 * (in.inner_speed_rad_s * (1.0 - gamma) + in.outer_speed_rad_s * (1.0 + gamma));
-    const double Dx[3] = {di, dm, d_o};
-    for (int s = 0; s < 3; ++s) {
-      const double V = std::max(std::abs(cage) * 0.5 * Dx[s], 1e-6);
-      const CorrelationResult h =
-          flat_plate_laminar(V, Dx[s], in.oil_conductivity, in.oil_kinematic_viscosity, in.oil_prandtl);
-      note(warnings, h);
-      net.add_conductance(nodes[s], oil, h.value * areas[s] * n, labels[s]);
-    }
+    const std::array<double, 3> h = oil_flat_plate_coefficients(g, in, warnings);
+    for (int s = 0; s < 3; ++s) net.add_conductance(nodes[s], oil, h[s] * areas[s] * n, labels[s]);
     return;
   }
   // P1 eq. 15-17: k_a at the relative speed in r/min, '+' when the inner ring rotates.

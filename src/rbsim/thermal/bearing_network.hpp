@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // Generic bearing network (docs/theory/thermal_network.md): shaft - inner ring - rolling elements - outer ring -
 // housing (or the bare, possibly rotating, outer ring), with convection and radiation to ambient air, optionally an
 // oil held at a fixed temperature washing the raceways and elements, and optionally the EHL film resistance in series
@@ -55,6 +56,15 @@ struct BearingNodes {
 /// Builds the network; `warnings` receives correlation validity warnings.
 ThermalNetwork bearing_network(const BearingGeometry& g, const QuasiStaticResult& state, const BearingNetworkInputs& in,
                                std::vector<std::string>* warnings);
+
+/// Heat-transfer coefficient (W/m^2 K) of air on a cylinder of `diameter` turning at `speed` (P2 Table 1: forced
+/// while it rotates, mixed/free at rest), at the film temperature of surface Ts and ambient Tamb.
+double cylinder_air_coefficient(double Ts_K, double Tamb_K, double diameter_m, double speed_rad_s);
+
+/// Oil heat-transfer coefficients (W/m^2 K) of the wetted inner raceway, elements and outer raceway by P0 eq. 20
+/// (flat plate at the element set's orbit speed), as the network uses them; `warnings` receives validity notes.
+std::array<double, 3> oil_flat_plate_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
+                                                  std::vector<std::string>* warnings);
 
 /// Thermal conductance of the loaded contacts between the elements and one raceway (W/K): Holm/Yovanovich
 /// constriction of two half-spaces at each contact spot, G = 2 k sqrt(a b) (point) or, per roller contact band,
