@@ -89,6 +89,8 @@ add_library(rbsim
   src/rbsim/slip/crb_slip.cpp
   src/rbsim/io/slip_section.cpp
   src/rbsim/io/dynamics_section.cpp
+  src/rbsim/io/fem_section.cpp
+  src/rbsim/app/fem_run.cpp
   src/rbsim/app/dynamics_run.cpp
   src/rbsim/app/ball_dynamics_run.cpp
   src/rbsim/io/toml_edit.cpp

@@ -25,7 +25,8 @@ add_test(NAME verification.fem_against_calculix
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fem/calculix_crosscheck.py $<TARGET_FILE:fem_crosscheck>)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
-            validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp)
+            validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp
+            validation/test_p0_fem.cpp)
 
 add_test(NAME validation.hamrock_209_independent
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/hamrock_209.py $<TARGET_FILE:rbsim_cli>)
@@ -47,6 +48,7 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.MinimumFilmsWithinTenPercentOfTable2
                      KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
+                     KnownDeviationP0Fem.TemperatureOrderingOfSection5
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent

@@ -127,7 +127,14 @@ with tempfile.TemporaryDirectory() as tmp:
         "heat from the dynamics of a CRB": ('network = "bearing"\n', 'network = "bearing"\nheat_model = "dynamics"\n',
                                             "bearing.type"),
     }
+    fem = (examples / "p0_needle_fem.toml").read_text().replace(
+        'base = "p0_needle_bearing.toml"', f'base = "{(examples / "p0_needle_bearing.toml").resolve()}"')
+    bad_cases_fem = {
+        "fem film thickness of 1 mm": ('film_thickness = "2 um"', 'film_thickness = "1 mm"', "fem.film_thickness"),
+        "unknown fem model": ('model = "section"', 'model = "shell"', "fem.model"),
+    }
     cases = [(base, label, spec) for label, spec in bad_cases.items()]
+    cases += [(fem, label, spec) for label, spec in bad_cases_fem.items()]
     cases += [(p3, label, spec) for label, spec in bad_cases_p3.items()]
     cases += [(dyn, label, spec) for label, spec in bad_cases_dyn.items()]
     cases += [(p0, label, spec) for label, spec in bad_cases_p0.items()]

@@ -8,6 +8,7 @@
 
 #include "../test_support.hpp"
 #include "rbsim/app/dynamics_run.hpp"
+#include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 
 using namespace rbsim;
@@ -58,6 +59,21 @@ TEST(KnownDeviationP0Dynamics, NetworkOnDynamicsHeatReachesTheTestTemperature) {
   const Results r = run_case(test::example_case("p0_needle_dynamics_thermal"));
   const std::vector<double>& T = r.thermal->T_degC.front();
   EXPECT_NEAR(*std::max_element(T.begin(), T.end()), 65.9, 5.0);
+}
+
+// P0 sec. 5 (row 39): outer raceway > outer ring surface > needle > shaft. Deviation: on the cross-section the needles
+// (66.6 degC) are hotter than the outer raceway (65.7) and the outer ring's outside is the coolest surface (63.2):
+// with the heat generated in the contact films, the needles, oil-cooled only, collect it; P0 imposes a 1:1 split at
+// the contacts and has axial heat paths the section lacks.
+TEST(KnownDeviationP0Fem, TemperatureOrderingOfSection5) {
+  Case c = test::example_case("p0_needle_fem");
+  c.fem.vtu = false;
+  const FemRun f = *run_case(c).fem;
+  const double raceway = f.surfaces.at("outer_raceway").max_K, outside = f.surfaces.at("outer_surface").max_K;
+  const double needle = f.bodies.at("needles").max_K, shaft = f.surfaces.at("shaft_surface").max_K;
+  EXPECT_GT(raceway, outside);
+  EXPECT_GT(outside, needle);
+  EXPECT_GT(needle, shaft);
 }
 
 // P3 sec. 4.2.1, Fig. 12 (right): outer- vs inner-ring guided NU 2232 differ by less than 0.7 % roller slip at case A.

@@ -282,7 +282,7 @@ TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
   const std::string path = testing::TempDir() + "/p0_section.msh";
   const NeedleSection sec = needle_bearing_section(spec, path);
   EXPECT_EQ(sec.mesh.body_ids().size(), 3u + 2u * 26u);
-  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface"})
+  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface", "contact_sides"})
     EXPECT_EQ(sec.mesh.boundary_ids().count(b), 1u) << b;
   // Film area as meshed: 2 b t plus the raceway's sagitta under the flat, b^3 / (3 r) (inner +0.7 %, outer -0.7 %).
   const double t = spec.film_thickness_m, ri = spec.shaft_radius_m, ro = spec.outer_raceway_radius_m;

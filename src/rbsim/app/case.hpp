@@ -92,6 +92,18 @@ struct DynamicsCase {
   int max_order = 5; ///< highest BDF order (CVODE: 5)
 };
 
+/// The [fem] section (docs/case-file.md): the bearing's temperature field by finite elements.
+struct FemCase {
+  std::string model = "section";  ///< "section": 2D cross-section (per metre of length); "solid": its 3D extrusion
+  double size_m = 0.4e-3;         ///< element size away from the contacts
+  double film_thickness_m = 2e-6; ///< modelled thickness of the contact film bodies
+  int layers = 16;                ///< solid: axial element layers
+  bool film = true;               ///< EHL film conductance (P0 eq. 21) in the contact films; false: perfect contact
+  int degree = 1;                 ///< Lagrange Q1 or Q2
+  bool vtu = true;                ///< write fem.vtu
+  int path_points = 60;           ///< shaft centre to outer surface, through the most loaded needle
+};
+
 struct Case {
   std::string name;
   std::string description;
@@ -104,6 +116,7 @@ struct Case {
   ThermalOptions thermal;
   SlipCase slip;
   DynamicsCase dynamics;
+  FemCase fem;
   std::string source_dir; ///< folder of the case file ("" for cases built from text)
 };
 

@@ -99,8 +99,8 @@ DynamicsSample window_average(const std::vector<DynamicsSample>& samples, std::s
   }
   const double n = static_cast<double>(to - from);
   if (n > 0.0)
-    for (double* v : {&avg.ring_moment_Nm, &avg.mean_orbit_speed_rad_s, &avg.drive_torque_Nm, &avg.raceway_sliding_power_W,
-                      &avg.needle_needle_power_W, &avg.hysteresis_W, &avg.oil_drag_W})
+    for (double* v : {&avg.ring_moment_Nm, &avg.mean_orbit_speed_rad_s, &avg.drive_torque_Nm,
+                      &avg.raceway_sliding_power_W, &avg.needle_needle_power_W, &avg.hysteresis_W, &avg.oil_drag_W})
       *v /= n;
   if (avg.min_inner_film_m == 1.0) avg.min_inner_film_m = 0.0;
   if (avg.min_outer_film_m == 1.0) avg.min_outer_film_m = 0.0;

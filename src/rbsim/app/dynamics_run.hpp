@@ -16,7 +16,7 @@ struct DynamicsSample {
   double max_inner_load_N = 0.0, max_outer_load_N = 0.0, min_inner_film_m = 0.0, min_outer_film_m = 0.0;
   double max_needle_needle_force_N = 0.0, mean_orbit_speed_rad_s = 0.0, drive_torque_Nm = 0.0;
   double raceway_sliding_power_W = 0.0, needle_needle_power_W = 0.0;
-  double hysteresis_W = 0.0, oil_drag_W = 0.0; ///< P0's local models (eq. 14-17) on the dynamic state
+  double hysteresis_W = 0.0, oil_drag_W = 0.0;   ///< P0's local models (eq. 14-17) on the dynamic state
   double max_tilt_rad = 0.0, max_skew_rad = 0.0; ///< largest |needle slope| towards the axis and along the orbit
   double max_slice_load_N = 0.0;                 ///< largest slice load of any raceway contact (edge loading)
   double ring_moment_Nm = 0.0;                   ///< moment the misaligned ring's support carries (averages: mean)

@@ -11,7 +11,7 @@
 namespace rbsim {
 
 const std::vector<std::string>& known_analyses() {
-  static const std::vector<std::string> names = {"quasi_static", "losses", "thermal", "slip", "dynamics"};
+  static const std::vector<std::string> names = {"quasi_static", "losses", "thermal", "slip", "dynamics", "fem"};
   return names;
 }
 
@@ -59,6 +59,7 @@ Results run_case(const Case& input) {
       r.thermal = run_thermal(c, it != r.losses.end() ? *it : r.losses.front());
     }
   }
+  if (wants("fem")) r.fem = run_fem(c, heat_source(c));
   return r;
 }
 
@@ -114,6 +115,21 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
   return p1_network(in);
 }
 
+BearingNetworkInputs bearing_network_inputs(const Case& c) {
+  BearingNetworkInputs in = c.thermal.bearing_network;
+  in.ring_width_m = std::max(c.bearing.element_length_m, c.bearing.element_diameter_m);
+  in.inner_speed_rad_s = c.operating.inner_speed_rad_s;
+  in.outer_speed_rad_s = c.operating.outer_speed_rad_s;
+  if (in.oil_convection != OilConvection::none) {
+    // The oil node stays at the case's oil temperature; the contacts see the mean bearing temperature.
+    if (!(in.oil_K > 0.0)) in.oil_K = c.operating.lubricant_temperature_K;
+    in.oil_conductivity = c.lubricant.thermal_conductivity_W_per_mK;
+    in.oil_kinematic_viscosity = c.lubricant.kinematic_viscosity_m2_per_s(in.oil_K);
+    in.oil_prandtl = c.lubricant.prandtl_number(in.oil_K);
+  }
+  return in;
+}
+
 namespace {
 /// Generic bearing + housing network, steady; coupled as P2 iterates: losses at the current mean bearing temperature
 /// (rings and elements averaged, P2 sec. 3) and thermal clearance, until no node changes by the tolerance.
@@ -128,17 +144,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   std::vector<std::string> warnings;
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
-    BearingNetworkInputs in = t.bearing_network;
-    in.ring_width_m = std::max(c.bearing.element_length_m, c.bearing.element_diameter_m);
-    in.inner_speed_rad_s = c.operating.inner_speed_rad_s;
-    in.outer_speed_rad_s = c.operating.outer_speed_rad_s;
-    if (in.oil_convection != OilConvection::none) {
-      // The oil node stays at the case's oil temperature; the contacts see the mean bearing temperature.
-      if (!(in.oil_K > 0.0)) in.oil_K = c.operating.lubricant_temperature_K;
-      in.oil_conductivity = c.lubricant.thermal_conductivity_W_per_mK;
-      in.oil_kinematic_viscosity = c.lubricant.kinematic_viscosity_m2_per_s(in.oil_K);
-      in.oil_prandtl = c.lubricant.prandtl_number(in.oil_K);
-    }
+    BearingNetworkInputs in = bearing_network_inputs(c);
     p1_heat_split(ml.losses, &in.inner_heat_W, &in.outer_heat_W);
     net = bearing_network(c.bearing, ml.state, in, &warnings);
     const SteadyResult s = solve_steady(net);

@@ -6,9 +6,11 @@
 #include "rbsim/app/ball_dynamics_run.hpp"
 #include "rbsim/app/case.hpp"
 #include "rbsim/app/dynamics_run.hpp"
+#include "rbsim/app/fem_run.hpp"
 #include "rbsim/app/slip_run.hpp"
 #include "rbsim/coupling/coupling.hpp"
 #include "rbsim/losses/loss_report.hpp"
+#include "rbsim/thermal/bearing_network.hpp"
 #include "rbsim/thermal/network.hpp"
 #include "rbsim/thermal/p1_network.hpp"
 
@@ -39,6 +41,7 @@ struct Results {
   std::vector<SlipSeriesRow> slip_series;       ///< slip over a time series (set by the caller that read the series)
   std::optional<DynamicsRun> dynamics;          ///< analysis "dynamics", needle bearings: the window and its averages
   std::optional<BallDynamicsRun> ball_dynamics; ///< analysis "dynamics", ball bearings with a cage
+  std::optional<FemRun> fem;                    ///< analysis "fem": the bearing's temperature field
 };
 
 /// P1's network for a case: resistances (given, or from the rig geometry at the initial temperature), capacities
@@ -52,6 +55,10 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 /// state with the losses of `[thermal] heat_model`, or with heat_model = "dynamics" the window average of the
 /// dynamics (P0's four sources, or Harris's six components on the ball-bearing dynamics).
 MechanicsAndLosses heat_source(const Case& c);
+
+/// The generic bearing network's settings for a case ([thermal] with network = "bearing"): speeds, width and the oil's
+/// properties at its temperature (the heat is set by the caller). Shared by the network and the FEM.
+BearingNetworkInputs bearing_network_inputs(const Case& c);
 
 /// Every applicable loss model on the case's operating point (rbsim compare-losses).
 std::vector<LossReport> compare_losses(const Case& c);

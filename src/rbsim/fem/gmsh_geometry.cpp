@@ -28,7 +28,14 @@ struct GmshSession {
 };
 
 enum Tag { shaft = 1, needles = 2, outer_ring = 3, first_contact = 10 };
-enum SurfaceTag { shaft_surface = 1, needle_surface = 2, outer_raceway = 3, outer_surface = 4, end_faces = 5 };
+enum SurfaceTag {
+  shaft_surface = 1,
+  needle_surface = 2,
+  outer_raceway = 3,
+  outer_surface = 4,
+  end_faces = 5,
+  contact_sides = 6
+};
 
 } // namespace
 
@@ -226,10 +233,11 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     else if (owner->second == outer_ring)
       group = reach < 0.5 * (ro + R) ? outer_raceway : outer_surface;
     else if (owner->second >= first_contact)
-      group = owner->second - first_contact < Z ? shaft_surface : outer_raceway; // the film's short sides
+      group = contact_sides; // the films' short sides, in the oil
     surfaces[group].push_back(tag);
   }
-  const char* surface_names[] = {"", "shaft_surface", "needle_surface", "outer_raceway", "outer_surface", "end_faces"};
+  const char* surface_names[] = {"",          "shaft_surface", "needle_surface", "outer_raceway", "outer_surface",
+                                 "end_faces", "contact_sides"};
   for (const auto& [group, tags] : surfaces) {
     gmsh::model::addPhysicalGroup(dim - 1, tags, group);
     gmsh::model::setPhysicalName(dim - 1, group, surface_names[group]);

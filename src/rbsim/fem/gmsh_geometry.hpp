@@ -27,7 +27,8 @@ struct NeedleSectionSpec {
 
 /// Names of the section's bodies and surfaces: bodies "shaft", "needles", "outer_ring", "inner_contact_J" and
 /// "outer_contact_J" (J = 0 .. Z-1, needle J at azimuth 2 pi J / Z from +x); surfaces "shaft_surface",
-/// "needle_surface", "outer_raceway", "outer_surface" and, in 3D, "end_faces".
+/// "needle_surface", "outer_raceway", "outer_surface", "contact_sides" (the films' short sides) and, in 3D,
+/// "end_faces".
 struct NeedleSection {
   Mesh mesh;
   std::vector<double> inner_contact_size, outer_contact_size; ///< film body area (m^2, 2D) or volume (m^3, 3D)

@@ -100,7 +100,8 @@ struct RangeStats {
   double min_K = 0.0, max_K = 0.0, mean_K = 0.0;
 };
 
-/// The solved field and what was measured on it.
+/// The solved field and what was measured on it. It refers to the mesh it was solved on: keep that mesh alive (and
+/// unmoved: moving a Mesh keeps its triangulation in place) while the solution is used.
 class Solution {
 public:
   Solution();

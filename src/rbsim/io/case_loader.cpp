@@ -11,6 +11,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/table_reader.hpp"
 #include "rbsim/io/dynamics_section.hpp"
+#include "rbsim/io/fem_section.hpp"
 #include "rbsim/io/slip_section.hpp"
 #include "rbsim/traction/traction.hpp"
 
@@ -573,6 +574,21 @@ Case build_case(const toml::table& root) {
     const toml::table none;
     TableReader dy(none, "dynamics");
     c.dynamics = read_dynamics_section(dy, c.bearing); // defaults; checks the bearing type and the cage
+  }
+  const bool wants_fem = std::find(c.analyses.begin(), c.analyses.end(), "fem") != c.analyses.end();
+  if (top.has("fem") || wants_fem) {
+    if (!wants_fem) throw InputError("fem", "a [fem] section needs \"fem\" in case.analyses");
+    if (!top.has("thermal") || c.thermal.network != "bearing")
+      throw InputError("thermal.network", "the fem analysis takes its oil, air and heat settings from a [thermal] "
+                                          "section with network = \"bearing\"");
+    if (top.has("fem")) {
+      TableReader fe = top.table("fem");
+      c.fem = read_fem_section(fe, c.bearing);
+    } else {
+      const toml::table none;
+      TableReader fe(none, "fem");
+      c.fem = read_fem_section(fe, c.bearing);
+    }
   }
   const bool wants_thermal = std::find(c.analyses.begin(), c.analyses.end(), "thermal") != c.analyses.end();
   if (wants_thermal && !top.has("thermal"))

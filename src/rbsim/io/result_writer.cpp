@@ -222,6 +222,39 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
           settle_json(c.dynamics, d.settled, d.block_heat_W, d.block_speed_rad_s, "mean_orbit_speed_rpm");
     if (!d.warnings.empty()) j["dynamics"]["warnings"] = d.warnings;
   }
+  if (r.fem) {
+    const FemRun& f = *r.fem;
+    const auto range = [](const fem::RangeStats& s) {
+      return nlohmann::json{
+          {"min_degC", s.min_K - 273.15}, {"max_degC", s.max_K - 273.15}, {"mean_degC", s.mean_K - 273.15}};
+    };
+    nlohmann::json bodies, surfaces;
+    for (const auto& [name, s] : f.bodies) bodies[name] = range(s);
+    for (const auto& [name, s] : f.surfaces) surfaces[name] = range(s);
+    nlohmann::json path = nlohmann::json::array();
+    for (const auto& [radius, T] : f.path) path.push_back({{"radius_m", radius}, {"T_degC", T - 273.15}});
+    j["fem"] = {{"model", f.model},
+                {"heat_model", f.heat_model},
+                {"heat_W", f.heat_W},
+                {"nodes", f.nodes},
+                {"cells", f.cells},
+                {"unknowns", f.dofs},
+                {"cg_iterations", f.cg_iterations},
+                {"picard_iterations", f.picard_iterations},
+                {"mesh_s", f.mesh_s},
+                {"solve_s", f.solve_s},
+                {"energy_imbalance_relative", f.energy_imbalance_relative},
+                {"max_temperatures_degC",
+                 {{"outer_raceway", f.surfaces.at("outer_raceway").max_K - 273.15},
+                  {"outer_ring_surface", f.surfaces.at("outer_surface").max_K - 273.15},
+                  {"needles", f.bodies.at("needles").max_K - 273.15},
+                  {"shaft_surface", f.surfaces.at("shaft_surface").max_K - 273.15}}},
+                {"bodies", bodies},
+                {"surfaces", surfaces},
+                {"path_azimuth_deg", f.path_azimuth_rad * 180.0 / constants::pi},
+                {"path", path}};
+    if (!f.warnings.empty()) j["fem"]["warnings"] = f.warnings;
+  }
   if (!r.slip_series.empty()) {
     const auto& rows = r.slip_series;
     std::size_t failed = 0, stationary = 0;
@@ -380,7 +413,8 @@ std::string dynamics_history_csv(const DynamicsRun& d) {
        << "," << s.min_inner_film_m << "," << s.min_outer_film_m << "," << s.max_needle_needle_force_N << ","
        << s.mean_orbit_speed_rad_s / constants::rpm_to_rad_per_s << "," << s.drive_torque_Nm << ","
        << s.raceway_sliding_power_W << "," << s.needle_needle_power_W << "," << s.hysteresis_W << "," << s.oil_drag_W
-       << "," << s.max_slice_load_N << "," << s.max_tilt_rad << "," << s.max_skew_rad << "," << s.ring_moment_Nm << "\n";
+       << "," << s.max_slice_load_N << "," << s.max_tilt_rad << "," << s.max_skew_rad << "," << s.ring_moment_Nm
+       << "\n";
   return os.str();
 }
 
@@ -428,6 +462,13 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
   if (r.dynamics) write_file_atomically(dir / "dynamics_history.csv", dynamics_history_csv(*r.dynamics));
   if (r.ball_dynamics) write_file_atomically(dir / "dynamics_history.csv", ball_dynamics_history_csv(*r.ball_dynamics));
   if (!r.slip_series.empty()) write_file_atomically(dir / "slip_series.csv", slip_series_csv(r.slip_series));
+  if (r.fem) {
+    std::ostringstream os;
+    os << std::setprecision(10) << "radius_m,T_degC\n";
+    for (const auto& [radius, T] : r.fem->path) os << radius << "," << T - 273.15 << "\n";
+    write_file_atomically(dir / "fem_path.csv", os.str());
+    if (c.fem.vtu) r.fem->solution->write_vtu((dir / "fem.vtu").string());
+  }
   write_file_atomically(dir / "summary.json", json_text);
 }
 

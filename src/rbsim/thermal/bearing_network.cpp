@@ -60,8 +60,19 @@ void note(std::vector<std::string>* warnings, const CorrelationResult& c) {
 
 } // namespace
 
-std::array<double, 3> oil_flat_plate_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
-                                                  std::vector<std::string>* warnings) {
+std::array<double, 3> oil_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
+                                       std::vector<std::string>* warnings) {
+  if (in.oil_convection == OilConvection::none) return {0.0, 0.0, 0.0};
+  if (in.oil_convection != OilConvection::flat_plate) {
+    // P1 eq. 15-17: k_a at the relative speed in r/min, '+' when the inner ring rotates.
+    const double n_rpm = std::abs(in.inner_speed_rad_s - in.outer_speed_rad_s) * 30.0 / constants::pi;
+    const bool inner_rotates = std::abs(in.inner_speed_rad_s) >= std::abs(in.outer_speed_rad_s);
+    const CorrelationResult h = bearing_oil_convection(std::max(n_rpm, 1.0), in.oil_kinematic_viscosity,
+                                                       g.element_diameter_m, g.contact_angle_rad, g.pitch_diameter_m,
+                                                       in.oil_conductivity, in.oil_prandtl, inner_rotates);
+    note(warnings, h);
+    return {h.value, h.value, h.value};
+  }
   // P0 eq. 20: V_x = (pi/60) n_r D_x with the element set's revolution speed n_r and D_x the raceway diameter
   // (inner, outer) or the pitch diameter (elements).
   const double Dw = g.element_diameter_m, dm = g.pitch_diameter_m;
@@ -71,7 +82,8 @@ std::array<double, 3> oil_flat_plate_coefficients(const BearingGeometry& g, cons
   std::array<double, 3> h{};
   for (int s = 0; s < 3; ++s) {
     const double V = std::max(std::abs(cage) * 0.5 * Dx[s], 1e-6);
-    const CorrelationResult c = flat_plate_laminar(V, Dx[s], in.oil_conductivity, in.oil_kinematic_viscosity, in.oil_prandtl);
+    const CorrelationResult c =
+        flat_plate_laminar(V, Dx[s], in.oil_conductivity, in.oil_kinematic_viscosity, in.oil_prandtl);
     note(warnings, c);
     h[s] = c.value;
   }
@@ -85,7 +97,7 @@ void add_oil_convection(ThermalNetwork& net, int oil, const BearingGeometry& g, 
                         std::vector<std::string>* warnings) {
   using N = BearingNodes;
   const double pi = constants::pi, n = in.bearings * std::max(1, g.rows()), B = in.ring_width_m;
-  const double Dw = g.element_diameter_m, dm = g.pitch_diameter_m;
+  const double Dw = g.element_diameter_m;
   const double di = g.inner_raceway_diameter_m(), d_o = g.outer_raceway_diameter_m();
   const double element_area =
       g.element_count * (is_ball(g.type) ? pi * Dw * Dw : pi * Dw * std::max(g.element_length_m, Dw));
@@ -93,19 +105,8 @@ void add_oil_convection(ThermalNetwork& net, int oil, const BearingGeometry& g, 
   const int nodes[3] = {N::inner_ring, N::elements, N::outer_ring};
   const char* labels[3] = {"oil convection, inner raceway", "oil convection, elements",
                            "oil convection, outer raceway"};
-  if (in.oil_convection == OilConvection::flat_plate) {
-    const std::array<double, 3> h = oil_flat_plate_coefficients(g, in, warnings);
-    for (int s = 0; s < 3; ++s) net.add_conductance(nodes[s], oil, h[s] * areas[s] * n, labels[s]);
-    return;
-  }
-  // P1 eq. 15-17: k_a at the relative speed in r/min, '+' when the inner ring rotates.
-  const double n_rpm = std::abs(in.inner_speed_rad_s - in.outer_speed_rad_s) * 30.0 / pi;
-  const bool inner_rotates = std::abs(in.inner_speed_rad_s) >= std::abs(in.outer_speed_rad_s);
-  const CorrelationResult h =
-      bearing_oil_convection(std::max(n_rpm, 1.0), in.oil_kinematic_viscosity, Dw, g.contact_angle_rad, dm,
-                             in.oil_conductivity, in.oil_prandtl, inner_rotates);
-  note(warnings, h);
-  for (int s = 0; s < 3; ++s) net.add_conductance(nodes[s], oil, h.value * areas[s] * n, labels[s]);
+  const std::array<double, 3> h = oil_coefficients(g, in, warnings);
+  for (int s = 0; s < 3; ++s) net.add_conductance(nodes[s], oil, h[s] * areas[s] * n, labels[s]);
 }
 
 } // namespace

@@ -61,10 +61,11 @@ ThermalNetwork bearing_network(const BearingGeometry& g, const QuasiStaticResult
 /// while it rotates, mixed/free at rest), at the film temperature of surface Ts and ambient Tamb.
 double cylinder_air_coefficient(double Ts_K, double Tamb_K, double diameter_m, double speed_rad_s);
 
-/// Oil heat-transfer coefficients (W/m^2 K) of the wetted inner raceway, elements and outer raceway by P0 eq. 20
-/// (flat plate at the element set's orbit speed), as the network uses them; `warnings` receives validity notes.
-std::array<double, 3> oil_flat_plate_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
-                                                  std::vector<std::string>* warnings);
+/// Oil heat-transfer coefficients (W/m^2 K) of the wetted inner raceway, elements and outer raceway, as the network
+/// uses them: P0 eq. 20 (flat plate at the element set's orbit speed) or P1 eq. 15-17 (one k_a for all); zero without
+/// oil convection. `warnings` receives validity notes.
+std::array<double, 3> oil_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
+                                       std::vector<std::string>* warnings);
 
 /// Thermal conductance of the loaded contacts between the elements and one raceway (W/K): Holm/Yovanovich
 /// constriction of two half-spaces at each contact spot, G = 2 k sqrt(a b) (point) or, per roller contact band,

@@ -1,0 +1,154 @@
+#include "rbsim/app/fem_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "rbsim/app/pipeline.hpp"
+#include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
+#include "rbsim/fem/gmsh_geometry.hpp"
+#include "rbsim/thermal/bearing_network.hpp"
+
+namespace rbsim {
+
+namespace {
+
+fem::BoundaryCondition convection(double h, double T_K) {
+  fem::BoundaryCondition b;
+  b.kind = fem::BoundaryCondition::Kind::convection;
+  b.heat_transfer_W_per_m2K = h;
+  b.temperature_K = T_K;
+  return b;
+}
+
+} // namespace
+
+FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
+  const BearingGeometry& g = c.bearing;
+  const FemCase& fc = c.fem;
+  const BearingNetworkInputs in = bearing_network_inputs(c);
+  if (in.housing_outer_diameter_m > 0.0)
+    throw InputError("thermal.housing", "the fem section models the bearing without a housing in this version");
+  const int Z = g.element_count;
+  const bool solid = fc.model == "solid";
+  FemRun run;
+  run.model = fc.model;
+  run.heat_model = heat_model_name(c);
+  // Geometry: contact widths from the mechanics' state.
+  fem::NeedleSectionSpec spec;
+  spec.shaft_radius_m = 0.5 * g.inner_raceway_diameter_m();
+  spec.pitch_radius_m = 0.5 * g.pitch_diameter_m;
+  spec.needle_diameter_m = g.element_diameter_m;
+  spec.outer_raceway_radius_m = 0.5 * g.outer_raceway_diameter_m();
+  spec.outer_radius_m = 0.5 * g.outer_ring_diameter_m;
+  spec.needles = Z;
+  spec.size_m = fc.size_m;
+  spec.film_thickness_m = fc.film_thickness_m;
+  spec.length_m = solid ? g.element_length_m : 0.0;
+  spec.layers = fc.layers;
+  int most_loaded = 0;
+  for (int j = 0; j < Z; ++j) {
+    const ElementReport& e = ml.state.elements[j];
+    spec.inner_half_width_m.push_back(e.inner.loaded ? e.inner.half_width_m : 0.0);
+    spec.outer_half_width_m.push_back(e.outer.loaded ? e.outer.half_width_m : 0.0);
+    if (e.inner.load_N > ml.state.elements[most_loaded].inner.load_N) most_loaded = j;
+  }
+  const std::string msh =
+      (std::filesystem::temp_directory_path() / ("rbsim_fem_" + std::to_string(::getpid()) + ".msh")).string();
+  fem::NeedleSection section = [&] {
+    try {
+      fem::NeedleSection s = fem::needle_bearing_section(spec, msh);
+      std::filesystem::remove(msh);
+      return s;
+    } catch (...) {
+      std::filesystem::remove(msh);
+      throw;
+    }
+  }();
+  run.mesh_s = section.mesh_s;
+  run.nodes = section.nodes;
+  run.cells = section.mesh.cells();
+  // Materials and heat. The section is per metre of length: its powers are the bearing's over the needle length.
+  const double per = solid ? 1.0 : 1.0 / g.element_length_m;
+  const double k_ring = g.ring_material.thermal_conductivity_W_per_mK;
+  const double k_needle = g.element_material.thermal_conductivity_W_per_mK;
+  const double t = fc.film_thickness_m, k_oil = c.lubricant.thermal_conductivity_W_per_mK;
+  fem::Problem pb;
+  pb.materials["shaft"] = {k_ring, 0.0, {}};
+  pb.materials["outer_ring"] = {k_ring, 0.0, {}};
+  // Needle-needle sliding heats the needles themselves (not located at a raceway contact).
+  const auto nn = ml.losses.by_source_W.find("needle_needle_sliding");
+  const double needle_heat = nn != ml.losses.by_source_W.end() ? nn->second : 0.0;
+  pb.materials["needles"] = {k_needle, needle_heat * per / section.mesh.body_measure("needles"), {}};
+  run.heat_W = needle_heat;
+  const double k_steel = 2.0 / (1.0 / k_ring + 1.0 / k_needle);
+  for (int j = 0; j < Z; ++j) {
+    const ElementReport& e = ml.state.elements[j];
+    for (const bool inner : {true, false}) {
+      const ContactReport& k = inner ? e.inner : e.outer;
+      const std::string name = std::string(inner ? "inner_contact_" : "outer_contact_") + std::to_string(j);
+      // The film's conductance h_film (P0 eq. 21) across the modelled thickness t: k = h_film t; an unloaded
+      // contact is an oil gap of t; without film, steel.
+      const double h_film = k.loaded && k.film_conductance_W_per_m2K > 0.0 ? k.film_conductance_W_per_m2K : k_oil / t;
+      const double k_film = fc.film ? h_film * t : k_steel;
+      const double W = j < static_cast<int>(ml.losses.element_inner_W.size())
+                           ? (inner ? ml.losses.element_inner_W[j] : ml.losses.element_outer_W[j])
+                           : 0.0;
+      pb.materials[name] = {k_film, W * per / section.mesh.body_measure(name), {}};
+      run.heat_W += W;
+    }
+  }
+  // Boundaries: oil on the wetted surfaces (P0 eq. 20 or P1 eq. 15-17 as the network), air and radiation outside.
+  const std::array<double, 3> h_oil = oil_coefficients(g, in, &run.warnings);
+  const double T_oil = in.oil_K > 0.0 ? in.oil_K : c.operating.lubricant_temperature_K;
+  pb.boundaries["shaft_surface"] = convection(h_oil[0], T_oil);
+  pb.boundaries["needle_surface"] = convection(h_oil[1], T_oil);
+  pb.boundaries["outer_raceway"] = convection(h_oil[2], T_oil);
+  pb.boundaries["contact_sides"] = convection(h_oil[1], T_oil);
+  if (solid) pb.boundaries["end_faces"] = convection(h_oil[1], T_oil); // the needle ends and ring faces in oil
+  fem::BoundaryCondition air = convection(0.0, in.ambient_K);
+  const double D_out = g.outer_ring_diameter_m, w_out = c.operating.outer_speed_rad_s;
+  air.h_of_T_K = [=](double Ts) { return cylinder_air_coefficient(Ts, in.ambient_K, D_out, w_out); };
+  air.emissivity = in.outer_surface_emissivity;
+  pb.boundaries["outer_surface"] = air;
+  fem::Options o;
+  o.degree = fc.degree;
+  auto solution = std::make_shared<fem::Solution>(fem::solve_steady(section.mesh, pb, o));
+  run.dofs = solution->dofs;
+  run.cg_iterations = solution->linear_iterations;
+  run.picard_iterations = solution->picard_iterations;
+  run.solve_s = solution->setup_s + solution->assemble_s + solution->solve_s;
+  run.energy_imbalance_relative = solution->energy_imbalance_relative;
+  for (const char* b : {"shaft", "needles", "outer_ring"}) run.bodies[b] = solution->bodies.at(b);
+  fem::RangeStats films{1e300, -1e300, 0.0};
+  double film_measure = 0.0;
+  for (const auto& [name, r] : solution->bodies)
+    if (name.find("_contact_") != std::string::npos) {
+      const double m = section.mesh.body_measure(name);
+      films.min_K = std::min(films.min_K, r.min_K);
+      films.max_K = std::max(films.max_K, r.max_K);
+      films.mean_K += r.mean_K * m;
+      film_measure += m;
+    }
+  films.mean_K /= film_measure;
+  run.bodies["contact_films"] = films;
+  run.surfaces = solution->surfaces;
+  // Path from the shaft centre to the outer surface through the most loaded needle (P0 Figure 13).
+  run.path_azimuth_rad = 2.0 * constants::pi * most_loaded / Z;
+  const double z_mid = solid ? 0.5 * g.element_length_m : 0.0, R = spec.outer_radius_m * (1.0 - 1e-6);
+  for (int k = 0; k < fc.path_points; ++k) {
+    const double r = R * k / (fc.path_points - 1);
+    run.path.push_back(
+        {r, solution->at({r * std::cos(run.path_azimuth_rad), r * std::sin(run.path_azimuth_rad), z_mid})});
+  }
+  run.solution = std::move(solution);
+  run.mesh = std::make_shared<const fem::Mesh>(std::move(section.mesh));
+  std::sort(run.warnings.begin(), run.warnings.end());
+  run.warnings.erase(std::unique(run.warnings.begin(), run.warnings.end()), run.warnings.end());
+  return run;
+}
+
+} // namespace rbsim
