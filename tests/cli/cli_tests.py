@@ -46,9 +46,14 @@ with tempfile.TemporaryDirectory() as tmp:
         check(f"{case.name} finite", all_finite(summary))
         ex = run("example", case.stem)
         check(f"example {case.stem}", ex.returncode == 0 and ex.stdout == case.read_text())
-        if "quasi_static" not in summary:  # slip-only (series, study) and dynamics cases
-            check(f"{case.name} has slip, study or dynamics results",
-                  "slip" in summary or "study" in summary or "dynamics" in summary)
+        if "quasi_static" not in summary:  # slip-only (series, study), dynamics and fem cases
+            check(f"{case.name} has slip, study, dynamics or fem results",
+                  "slip" in summary or "study" in summary or "dynamics" in summary or "fem" in summary)
+            if "fem" in summary:
+                f = summary["fem"]
+                check(f"{case.name} fem field", f["energy_imbalance_relative"] < 1e-8
+                      and f["max_temperatures_degC"]["outer_raceway"] > 40.0, f.get("max_temperatures_degC"))
+                check(f"{case.name} fem files", (out / "fem_path.csv").exists() and (out / "fem.vtu").exists())
             if "dynamics" in summary:
                 w = summary["dynamics"]["window"]
                 check(f"{case.name} dynamics window", w["max_inner_load_N"] > 0 and w["min_inner_film_m"] > 0, w)

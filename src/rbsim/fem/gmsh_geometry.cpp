@@ -269,6 +269,7 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
 NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path) {
   NeedleSection section;
   try {
+    const std::scoped_lock gmsh_lock(fem_library_lock());
     section = build_section(spec, msh_path);
   } catch (const std::string& gmsh_error) { // Gmsh reports its errors as strings
     throw ModelError("fem: Gmsh failed building the needle-bearing section: " + gmsh_error);

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -132,6 +133,10 @@ public:
   struct Impl;
   std::unique_ptr<Impl> impl;
 };
+
+/// Gmsh (a process-wide singleton) and MPI/Trilinos (started single-threaded) are not thread-safe: every use in
+/// rbsim holds this lock, so that parallel sweeps of FEM cases run their FEM stages one at a time.
+std::mutex& fem_library_lock();
 
 /// Steady conduction -div(k grad T) = q with the boundary conditions; Picard iterations when h depends on T or
 /// radiation is on. Throws InputError for a body without material or a boundary name the mesh lacks, SolverError if

@@ -356,6 +356,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       SolverCG<Vector<double>> cg(control);
       try {
         if (o.solver == Options::Solver::cg_amg) {
+          const std::scoped_lock mpi_lock(fem_library_lock());
           ensure_mpi();
           TrilinosWrappers::PreconditionAMG amg;
           TrilinosWrappers::PreconditionAMG::AdditionalData ad;

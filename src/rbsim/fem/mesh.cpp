@@ -26,6 +26,11 @@ const char* to_string(Geometry g) {
   return "unknown";
 }
 
+std::mutex& fem_library_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
 Mesh::Mesh() : impl_(std::make_unique<Impl>()) {}
 Mesh::~Mesh() = default;
 Mesh::Mesh(Mesh&&) noexcept = default;
@@ -83,6 +88,7 @@ Mesh Mesh::from_gmsh(const std::string& path, Geometry g) {
   std::ifstream probe(path);
   if (!probe) throw InputError("fem.mesh", "cannot read the mesh file " + path);
   // Physical names -> ids (deal.II's reader takes the physical tags as material and boundary ids).
+  const std::scoped_lock gmsh_lock(fem_library_lock());
   const int dim = g == Geometry::solid ? 3 : 2;
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
