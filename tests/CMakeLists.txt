@@ -49,6 +49,7 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.MinimumFilmsWithinTenPercentOfTable2
                      KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
                      KnownDeviationP0Fem.TemperatureOrderingOfSection5
+                     KnownDeviationP0Fem.LoadAndSpeedSweepsOfFigures14And15
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent

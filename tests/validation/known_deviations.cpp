@@ -76,6 +76,26 @@ TEST(KnownDeviationP0Fem, TemperatureOrderingOfSection5) {
   EXPECT_GT(needle, shaft);
 }
 
+// P0 Figures 14-15 (rows 41-42): 65-70 degC at the outer raceway over 2000-4500 N at 7000 rpm, 85 degC at 9000 rpm and
+// 3000 N. Deviation: with Palmgren's heat (load term f1 P1 d_m dominant) the FEM gives 60.0-84.5 degC over the loads
+// and 75.1 degC at 9000 rpm; P0's own heat (drag-dominated, sec. 4.1) grows with speed and hardly with load.
+TEST(KnownDeviationP0Fem, LoadAndSpeedSweepsOfFigures14And15) {
+  Case c = test::example_case("p0_needle_fem");
+  c.fem.vtu = false;
+  const auto outer_raceway_degC = [&](double load_N, double rpm) {
+    Case k = c;
+    k.operating.radial_load_N = load_N;
+    k.operating.outer_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
+    return run_case(k).fem->surfaces.at("outer_raceway").max_K - 273.15;
+  };
+  for (double load : {2000.0, 4500.0}) {
+    const double T = outer_raceway_degC(load, 7000.0);
+    EXPECT_GE(T, 65.0) << load;
+    EXPECT_LE(T, 70.0) << load;
+  }
+  EXPECT_NEAR(outer_raceway_degC(3000.0, 9000.0), 85.0, 5.0);
+}
+
 // P3 sec. 4.2.1, Fig. 12 (right): outer- vs inner-ring guided NU 2232 differ by less than 0.7 % roller slip at case A.
 // Deviation: rbsim's difference is several percent. The cage-land friction (P3 eq. 34 with Petrov's pi) scales with
 // w_c d_cl^2 / delta, and P3 gives none of the land width, diameter or clearance; with the estimated rails (12 mm,

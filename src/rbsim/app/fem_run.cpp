@@ -1,6 +1,7 @@
 #include "rbsim/app/fem_run.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -56,8 +57,11 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
     spec.outer_half_width_m.push_back(e.outer.loaded ? e.outer.half_width_m : 0.0);
     if (e.inner.load_N > ml.state.elements[most_loaded].inner.load_N) most_loaded = j;
   }
-  const std::string msh =
-      (std::filesystem::temp_directory_path() / ("rbsim_fem_" + std::to_string(::getpid()) + ".msh")).string();
+  // One file per call: parallel sweeps in one process must not share it.
+  static std::atomic<unsigned> calls{0};
+  const std::string msh = (std::filesystem::temp_directory_path() /
+                           ("rbsim_fem_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".msh"))
+                              .string();
   fem::NeedleSection section = [&] {
     try {
       fem::NeedleSection s = fem::needle_bearing_section(spec, msh);
