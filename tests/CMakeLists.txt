@@ -1,5 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Under AddressSanitizer (the debug-sanitize preset), OpenMPI — started for Trilinos' AMG — leaks its singleton's
+# buffers from components it unloads at MPI_Finalize, so LeakSanitizer cannot attribute (or suppress) them. The tests
+# that run the FEM's AMG switch leak detection off; every other test keeps it (ASan's other checks stay on).
+set(RBSIM_MPI_TEST_ENVIRONMENT "")
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(RBSIM_MPI_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
 
 function(rbsim_gtest name)
   add_executable(${name} ${ARGN})
@@ -15,9 +22,10 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_thermal_network.cpp verification/test_coupling.cpp
             verification/test_bearing_networks.cpp verification/test_slip.cpp
             verification/test_dynamics.cpp verification/test_ball_dynamics.cpp)
-add_executable(fem_tests verification/test_fem.cpp)
+add_executable(fem_tests verification/test_fem.cpp validation/test_p0_fem.cpp)
 target_link_libraries(fem_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
-gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(fem_tests PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
 # The same meshes and boundary conditions solved by CalculiX (calculix-ccx): within 0.5 % of the temperature rise.
 add_executable(fem_crosscheck fem/fem_crosscheck.cpp)
 target_link_libraries(fem_crosscheck PRIVATE rbsim nlohmann_json::nlohmann_json rbsim_warnings)
@@ -25,8 +33,7 @@ add_test(NAME verification.fem_against_calculix
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fem/calculix_crosscheck.py $<TARGET_FILE:fem_crosscheck>)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
-            validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp
-            validation/test_p0_fem.cpp)
+            validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp)
 
 add_test(NAME validation.hamrock_209_independent
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation/hamrock_209.py $<TARGET_FILE:rbsim_cli>)
@@ -56,4 +63,10 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP3.NU2232HalvesMaximumRollerSlipAtCaseC)
   add_test(NAME validation.known_deviation.${row} COMMAND validation_known_deviations --gtest_filter=${row})
   set_tests_properties(validation.known_deviation.${row} PROPERTIES WILL_FAIL TRUE)
+  if(row MATCHES "Fem")
+    set_tests_properties(validation.known_deviation.${row} PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
+  endif()
 endforeach()
+
+# Tests that run the FEM (see RBSIM_MPI_TEST_ENVIRONMENT above).
+set_tests_properties(verification.fem_against_calculix cli.user_journeys PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
