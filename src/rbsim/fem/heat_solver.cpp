@@ -416,7 +416,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     auto [it, fresh] = m.try_emplace(id, RangeStats{T, T, 0.0});
     if (!fresh) it->second.min_K = std::min(it->second.min_K, T), it->second.max_K = std::max(it->second.max_K, T);
   };
-  std::vector<double> T_cell(quad.size());
+  std::vector<double> T_cell(quad.size()), T_previous(face_quad.size());
+  std::vector<types::global_dof_index> face_dofs(data->fe->n_dofs_per_face());
   for (const auto& cell : data->dof.active_cell_iterators()) {
     const int body = static_cast<int>(cell->material_id());
     const Material& mat = *material_of.at(body);
@@ -436,6 +437,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       const int id = static_cast<int>(cell->face(f)->boundary_id());
       ff.reinit(cell, f);
       ff.get_function_values(data->T, T_q);
+      // The h of the last linear solve (its Picard iterate), so that the balance is the discrete one.
+      ff.get_function_values(previous, T_previous);
       const auto found = bc_of.find(id);
       for (unsigned q = 0; q < face_quad.size(); ++q) {
         const Point x = to_point(ff.quadrature_point(q));
@@ -446,15 +449,10 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         const BoundaryCondition& bc = *found->second.second;
         if (bc.kind == BoundaryCondition::Kind::heat_flux)
           out.heat_flux_in_W += revolution * (bc.heat_flux_field ? bc.heat_flux_field(x) : bc.heat_flux_W_per_m2) * w;
-        else if (bc.kind == BoundaryCondition::Kind::convection) {
-          // The h of the last linear solve (its Picard iterate), so that the balance is the discrete one.
-          std::vector<double> Tprev(face_quad.size());
-          ff.get_function_values(previous, Tprev);
+        else if (bc.kind == BoundaryCondition::Kind::convection)
           out.boundary_outflow_W[found->second.first] +=
-              revolution * h_effective(bc, Tprev[q]) * (T_q[q] - far_temperature(bc, x)) * w;
-        }
+              revolution * h_effective(bc, T_previous[q]) * (T_q[q] - far_temperature(bc, x)) * w;
       }
-      std::vector<types::global_dof_index> face_dofs(data->fe->n_dofs_per_face());
       cell->face(f)->get_dof_indices(face_dofs);
       for (const auto k : face_dofs) extend(surface_range, id, data->T[k]);
     }

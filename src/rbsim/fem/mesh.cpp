@@ -9,6 +9,7 @@
 #include <fstream>
 #include <gmsh.h>
 
+#include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/fem/mesh_impl.hpp"
 
@@ -187,7 +188,8 @@ double Mesh::body_measure(const std::string& name) const {
   const auto add = [&](auto& tria) {
     for (const auto& cell : tria.active_cell_iterators())
       if (static_cast<int>(cell->material_id()) == it->second)
-        sum += cell->measure() * (impl_->geometry == Geometry::axisymmetric ? 2.0 * M_PI * cell->center()[0] : 1.0);
+        sum += cell->measure() *
+               (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * cell->center()[0] : 1.0);
   };
   if (impl_->tria2) add(*impl_->tria2);
   if (impl_->tria3) add(*impl_->tria3);
