@@ -78,6 +78,7 @@ add_library(rbsim
   src/rbsim/thermal/transient.cpp
   src/rbsim/thermal/p1_network.cpp
   src/rbsim/thermal/correlations.cpp
+  src/rbsim/thermal/surface_convection.cpp
   src/rbsim/thermal/bearing_network.cpp
   src/rbsim/thermal/p1_resistances.cpp
   src/rbsim/dynamics/stiff_integrator.cpp
@@ -91,6 +92,8 @@ add_library(rbsim
   src/rbsim/io/dynamics_section.cpp
   src/rbsim/io/fem_section.cpp
   src/rbsim/app/fem_run.cpp
+  src/rbsim/app/fem_rig_run.cpp
+  src/rbsim/app/fem_boundaries.cpp
   src/rbsim/app/dynamics_run.cpp
   src/rbsim/app/ball_dynamics_run.cpp
   src/rbsim/io/toml_edit.cpp
@@ -117,7 +120,8 @@ target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::
 
 # Finite elements (docs/theory/fem.md) on deal.II 9.4 and Gmsh: only the fem sources see deal.II's headers (as system
 # headers, slow to compile); the rest of rbsim uses plain data (fem/heat_problem.hpp).
-set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp)
+set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp
+    src/rbsim/fem/rig_geometry.cpp)
 target_sources(rbsim PRIVATE ${RBSIM_FEM_SOURCES})
 set(RBSIM_DEAL_II_SYSTEM_INCLUDES "")
 foreach(dir IN LISTS DEAL_II_INCLUDE_DIRS)

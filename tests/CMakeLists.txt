@@ -22,7 +22,7 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_thermal_network.cpp verification/test_coupling.cpp
             verification/test_bearing_networks.cpp verification/test_slip.cpp
             verification/test_dynamics.cpp verification/test_ball_dynamics.cpp)
-add_executable(fem_tests verification/test_fem.cpp validation/test_p0_fem.cpp)
+add_executable(fem_tests verification/test_fem.cpp validation/test_p0_fem.cpp validation/test_p2_fem.cpp)
 target_link_libraries(fem_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
 target_compile_definitions(fem_tests PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
@@ -57,6 +57,11 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
                      KnownDeviationP0Fem.TemperatureOrderingOfSection5
                      KnownDeviationP0Fem.LoadAndSpeedSweepsOfFigures14And15
+                     KnownDeviationP0Fem.OuterRacewayMaximumOnTheFull3DModel
+                     KnownDeviationP2Fem.HousingAt1000Rpm
+                     KnownDeviationP2Fem.ContactPointAt1000Rpm
+                     KnownDeviationP2Fem.HousingAt10000Rpm
+                     KnownDeviationP2Fem.PlainIterationAt500Rpm
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent

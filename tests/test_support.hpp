@@ -1,7 +1,10 @@
 #pragma once
 // Helpers shared by the tests: load a shipped example and run its quasi-static analysis.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "rbsim/app/pipeline.hpp"
@@ -23,6 +26,28 @@ inline Case p0_dynamics_case(double rpm, double load_N) {
   c.dynamics.revolutions = 1.0;
   c.dynamics.average_revolutions = 0.5;
   return c;
+}
+
+/// The P2 rig by FEM (examples/p2_spindle_rig_fem.toml) at an inner-ring speed (rpm), without the VTU.
+inline FemRun p2_rig_at(double rpm) {
+  Case c = example_case("p2_spindle_rig_fem");
+  c.operating.inner_speed_rad_s = rpm * 2.0 * 3.14159265358979323846 / 60.0;
+  c.fem.vtu = false;
+  return *run_case(c).fem;
+}
+
+/// A named [fem.probes] temperature of a run, degC.
+inline double fem_probe_degC(const FemRun& f, const std::string& name) {
+  for (std::size_t k = 0; k < f.probe_names.size(); ++k)
+    if (f.probe_names[k] == name) return f.probes_K[k] - 273.15;
+  throw std::out_of_range("no probe " + name);
+}
+
+/// The rise of a probe above P2's 20 degC ambient against a measured one: 15 % of the rise (the contact sensor is good
+/// to 0.5 K, the pyrometer to 1.5 %; docs/validation.md "P2 rig by FEM").
+inline void expect_p2_rise(const FemRun& f, const char* where, double measured_degC) {
+  const double T = fem_probe_degC(f, where);
+  EXPECT_NEAR((T - 20.0) / (measured_degC - 20.0), 1.0, 0.15) << where << ": " << T << " degC";
 }
 
 /// P3's GS-in NU 232 (examples/p3_nu232.toml) at an operating case of P3 sec. 4.1: shaft speed and electrical power

@@ -51,9 +51,15 @@ with tempfile.TemporaryDirectory() as tmp:
                   "slip" in summary or "study" in summary or "dynamics" in summary or "fem" in summary)
             if "fem" in summary:
                 f = summary["fem"]
-                check(f"{case.name} fem field", f["energy_imbalance_relative"] < 1e-8
-                      and f["max_temperatures_degC"]["outer_raceway"] > 40.0, f.get("max_temperatures_degC"))
-                check(f"{case.name} fem files", (out / "fem_path.csv").exists() and (out / "fem.vtu").exists())
+                if f["model"] == "rig":
+                    steps = f["iterations"]
+                    check(f"{case.name} fem rig field", f["energy_imbalance_relative"] < 1e-8 and len(steps) >= 2
+                          and steps[-1]["max_change_K"] < 0.01 and f["probes_degC"]["contact_point"] > 20.0, steps[-1])
+                    check(f"{case.name} fem files", (out / "fem_iterations.csv").exists() and (out / "fem.vtu").exists())
+                else:
+                    check(f"{case.name} fem field", f["energy_imbalance_relative"] < 1e-8
+                          and f["max_temperatures_degC"]["outer_raceway"] > 40.0, f.get("max_temperatures_degC"))
+                    check(f"{case.name} fem files", (out / "fem_path.csv").exists() and (out / "fem.vtu").exists())
             if "dynamics" in summary:
                 w = summary["dynamics"]["window"]
                 check(f"{case.name} dynamics window", w["max_inner_load_N"] > 0 and w["min_inner_film_m"] > 0, w)
@@ -138,7 +144,16 @@ with tempfile.TemporaryDirectory() as tmp:
         "fem film thickness of 1 mm": ('film_thickness = "2 um"', 'film_thickness = "1 mm"', "fem.film_thickness"),
         "unknown fem model": ('model = "section"', 'model = "shell"', "fem.model"),
     }
+    rig = (examples / "p2_spindle_rig_fem.toml").read_text().replace(
+        'base = "p2_spindle_rig.toml"', f'base = "{(examples / "p2_spindle_rig.toml").resolve()}"')
+    bad_cases_rig = {
+        "fem boundary on a surface the rig lacks": ("housing_outer = {", "housing_outre = {", "fem.boundary.housing_outre"),
+        "fem probe outside the rig": ('housing = { r = "75 mm"', 'housing = { r = "95 mm"', "fem.probes.housing"),
+        "fem rig housing narrower than the bearings": ('housing_width = "100 mm"', 'housing_width = "30 mm"',
+                                                       "fem.rig.housing_width"),
+    }
     cases = [(base, label, spec) for label, spec in bad_cases.items()]
+    cases += [(rig, label, spec) for label, spec in bad_cases_rig.items()]
     cases += [(fem, label, spec) for label, spec in bad_cases_fem.items()]
     cases += [(p3, label, spec) for label, spec in bad_cases_p3.items()]
     cases += [(dyn, label, spec) for label, spec in bad_cases_dyn.items()]

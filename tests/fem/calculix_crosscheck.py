@@ -3,6 +3,8 @@
 the mesh, boundary conditions and rbsim's nodal temperatures, writes a CalculiX input deck for the same mesh (DC2D4
 CPS4 plane (unit thickness), CAX4 axisymmetric or C3D8 elements in a heat-transfer step; CalculiX 2.20 has no DC2D4 and reads numbers of at most 20 characters; *BOUNDARY, *FILM, *DFLUX), runs ccx, and compares the nodal
 temperatures: the largest difference must stay below 0.5 % of the temperature rise (max - min of the field).
+Problems: planar, axisymmetric, solid[:N] (box), needle[:LAYERS] (P0's full 3D bearing meshed by Gmsh; default 2
+layers, ~220 k nodes, ~50 s; needle:6 is the ~0.5 M-node comparison of docs/performance.md).
 Usage: calculix_crosscheck.py FEM_CROSSCHECK_BINARY [problem ...]   (exit 1 on a failed comparison)
 """
 import json
@@ -90,7 +92,7 @@ def read_frd_temperatures(path):
 
 def main():
     binary = sys.argv[1]
-    problems = sys.argv[2:] or ["planar", "axisymmetric", "solid"]
+    problems = sys.argv[2:] or ["planar", "axisymmetric", "solid", "needle"]
     ccx = shutil.which("ccx") or shutil.which("ccx2.20")
     if ccx is None:
         print("calculix_crosscheck: ccx not found (Debian package calculix-ccx)")

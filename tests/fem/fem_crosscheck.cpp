@@ -1,14 +1,19 @@
 // Solves one of three fixed heat-conduction problems (planar, axisymmetric, 3D; two bodies; fixed temperature,
 // convection, heat flux and volumetric heat) with rbsim's FEM on Q1 elements and writes the mesh, the boundary
 // conditions and the nodal temperatures for tests/fem/calculix_crosscheck.py, which solves the same mesh with
-// CalculiX. Usage: fem_crosscheck planar|axisymmetric|solid OUT.json
+// CalculiX. Usage: fem_crosscheck planar|axisymmetric|solid[:N]|needle[:LAYERS] OUT.json
+// "needle" is P0's bearing (Table 1: 26 needles of 2 x 6.8 mm, pitch 16.61 mm, outer ring 24 mm wide 6.9 mm, shaft
+// 17.3 mm long) meshed by Gmsh as
+// rbsim's 3D model is (fem/gmsh_geometry), with constant coefficients so that CalculiX solves the same linear problem.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/fem/heat_problem.hpp"
 
 using namespace rbsim::fem;
@@ -67,6 +72,40 @@ int main(int argc, char** argv) {
     mesh.assign_body("body", [](const Point& c) { return c[0] >= 0.01; });
     pb.materials = {{"steel", {15.0, 1e6, {}}}, {"body", {45.0, 0.0, {}}}};
     pb.boundaries = {{"x0", fixed(300.0)}, {"z1", film(100.0, 290.0)}, {"y0", flux(5e3)}};
+  } else if (which.rfind("needle", 0) == 0) {
+    NeedleSectionSpec spec;
+    spec.shaft_radius_m = 0.5 * 14.61e-3;
+    spec.pitch_radius_m = 0.5 * 16.61e-3;
+    spec.needle_diameter_m = 2e-3;
+    spec.outer_raceway_radius_m = 0.5 * 18.61e-3;
+    spec.outer_radius_m = 12e-3;
+    spec.needles = 26;
+    spec.length_m = 6.8e-3;
+    spec.ring_length_m = 6.9e-3;
+    spec.shaft_length_m = 17.3e-3;
+    spec.layers = which.size() > 7 ? std::stoi(which.substr(7)) : 2;
+    spec.size_m = 0.4e-3;
+    // Contact half-widths of P0's order (50 um; 0.1 mm trips a Gmsh 4.8 extrusion error, docs/theory/fem.md), heat in
+    // the contacts of the lower half.
+    for (int j = 0; j < spec.needles; ++j) {
+      spec.inner_half_width_m.push_back(5e-5);
+      spec.outer_half_width_m.push_back(5e-5);
+    }
+    const std::string msh = std::string(argv[2]) + ".msh";
+    NeedleSection section = needle_bearing_section(spec, msh);
+    std::remove(msh.c_str());
+    mesh = std::move(section.mesh);
+    pb.materials = {{"shaft", {46.0, 0.0, {}}}, {"needles", {46.0, 0.0, {}}}, {"outer_ring", {46.0, 0.0, {}}}};
+    for (int j = 0; j < spec.needles; ++j)
+      for (const char* side : {"inner_contact_", "outer_contact_"}) {
+        // The film's conductance across 2 um (h ~ 5e4 W/m^2K) and 1 W in each of the loaded contacts.
+        const std::string name = side + std::to_string(j);
+        const bool loaded = std::sin(2.0 * 3.14159265358979 * j / spec.needles) < 0.0;
+        pb.materials[name] = {0.1, loaded ? 1.0 / mesh.body_measure(name) : 0.0, {}};
+      }
+    pb.boundaries = {{"outer_surface", film(60.0, 313.15)},   {"shaft_surface", film(800.0, 313.15)},
+                     {"needle_surface", film(800.0, 313.15)}, {"outer_raceway", film(800.0, 313.15)},
+                     {"contact_sides", film(800.0, 313.15)},  {"end_faces", film(800.0, 313.15)}};
   } else {
     std::cerr << "fem_crosscheck: unknown problem " << which << "\n";
     return 2;

@@ -96,6 +96,45 @@ TEST(KnownDeviationP0Fem, LoadAndSpeedSweepsOfFigures14And15) {
   EXPECT_NEAR(outer_raceway_degC(3000.0, 9000.0), 85.0, 5.0);
 }
 
+// P0 sec. 5 on the full 3D model (row 43): 65.9 degC at the outer raceway within 10 % of the rise, as row 38 on the
+// section. Deviation: with P0's shaft (17.3 mm) and ring (6.9 mm) in 3D the raceway reaches 59.1 degC: the shaft's
+// ends and the ring's and needles' end faces, in oil at 40 degC, carry heat the section cannot; P0 gives no end-face
+// coefficients. Two needle-length layers (the maximum moves by < 0.05 K from 4 to 11 layers).
+TEST(KnownDeviationP0Fem, OuterRacewayMaximumOnTheFull3DModel) {
+  Case c = test::example_case("p0_needle_fem");
+  c.fem.model = "solid";
+  c.fem.layers = 2;
+  c.fem.ring_width_m = 6.9e-3;
+  c.fem.shaft_length_m = 17.3e-3;
+  c.fem.vtu = false;
+  const double T = run_case(c).fem->surfaces.at("outer_raceway").max_K - 273.15;
+  EXPECT_NEAR((T - 40.0) / (65.9 - 40.0), 1.0, 0.10) << T;
+}
+
+// P2 Fig. 12 text (rows 44, 45, 47): housing 22.6 / 41.5 degC and contact point 27.9 degC at 1000 / 10 000 rpm, within
+// 15 % of the rise above ambient. Deviation: the estimated rig runs cool at the housing (21.7 / 32.9 degC) and at the
+// contact point at 1000 rpm (25.3 degC): the base plate, modelled as a flange of the plate's area all round the
+// housing, and the open housing faces take more heat than P2's rig loses, and at low speed the losses (8 W, P2's
+// fitted coefficients on the assumed base oil) are below what the measured rise needs.
+TEST(KnownDeviationP2Fem, HousingAt1000Rpm) { test::expect_p2_rise(test::p2_rig_at(1000.0), "housing", 22.6); }
+TEST(KnownDeviationP2Fem, ContactPointAt1000Rpm) {
+  test::expect_p2_rise(test::p2_rig_at(1000.0), "contact_point", 27.9);
+}
+TEST(KnownDeviationP2Fem, HousingAt10000Rpm) { test::expect_p2_rise(test::p2_rig_at(10000.0), "housing", 41.5); }
+
+// P2 sec. 2.3 (rows 48-49): the plain iteration at 500 rpm takes 3 steps and the power drops 2.4 % from the first to
+// the second. Deviation: 4 steps and 9.0 % — the first, 20 degC step with the assumed base oil is too viscous (row 16).
+TEST(KnownDeviationP2Fem, PlainIterationAt500Rpm) {
+  Case c = test::example_case("p2_spindle_rig_fem");
+  c.operating.inner_speed_rad_s = 500.0 * constants::rpm_to_rad_per_s;
+  c.thermal.aitken = false;
+  c.fem.vtu = false;
+  const FemRun f = *run_case(c).fem;
+  EXPECT_EQ(f.iterations.size(), 3u);
+  ASSERT_GE(f.iterations.size(), 2u);
+  EXPECT_NEAR(1.0 - f.iterations[1].power_W / f.iterations[0].power_W, 0.024, 0.012);
+}
+
 // P3 sec. 4.2.1, Fig. 12 (right): outer- vs inner-ring guided NU 2232 differ by less than 0.7 % roller slip at case A.
 // Deviation: rbsim's difference is several percent. The cage-land friction (P3 eq. 34 with Petrov's pi) scales with
 // w_c d_cl^2 / delta, and P3 gives none of the land width, diameter or clearance; with the estimated rails (12 mm,

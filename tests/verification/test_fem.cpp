@@ -11,6 +11,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/fem/heat_problem.hpp"
+#include "rbsim/fem/rig_geometry.hpp"
 
 using namespace rbsim;
 using namespace rbsim::fem;
@@ -308,4 +309,52 @@ TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
   EXPECT_LT(s.energy_imbalance_relative, 1e-9);
   EXPECT_GT(s.bodies.at("inner_contact_4").max_K, s.bodies.at("needles").max_K);
   EXPECT_GT(s.bodies.at("needles").min_K, 313.15);
+}
+
+// The Gmsh-built axisymmetric rig model on two concentric rings (k 40 and 15 W/m K, r = 10-20-40 mm, 50 mm long):
+// fixed temperature at the bore, convection outside, insulated faces. Radial conduction in series,
+// Q = (T_b - T_inf) / (ln 2 / (2 pi k1 L) + ln 2 / (2 pi k2 L) + 1 / (h 2 pi r_o L)).
+TEST(Fem, RigModelOfTwoRingsMatchesTheSeriesResistance) {
+  RigSpec spec;
+  spec.size_m = 1e-3;
+  spec.blocks = {{"inner", 0.01, 0.02, 0.0, 0.05, 0.0}, {"outer", 0.02, 0.04, 0.0, 0.05, 0.5e-3}};
+  const RigModel rig = axisymmetric_rig(spec, testing::TempDir() + "/rings.msh", "fem.rig");
+  for (const char* s : {"inner_bore", "inner_left", "inner_right", "outer_outer", "outer_left", "outer_right"})
+    EXPECT_EQ(rig.mesh.boundary_ids().count(s), 1u) << s;
+  EXPECT_EQ(rig.mesh.boundary_ids().count("inner_outer"), 0u); // the interface is not a surface
+  // OpenCASCADE places the vertices to its tolerance (~1e-7 m): the measure to 1e-5.
+  EXPECT_NEAR(rig.mesh.body_measure("outer") / (pi * (0.04 * 0.04 - 0.02 * 0.02) * 0.05), 1.0, 1e-5);
+  Problem pb;
+  pb.materials = {{"inner", {40.0, 0.0, {}}}, {"outer", {15.0, 0.0, {}}}};
+  BoundaryCondition bore, air;
+  bore.kind = BoundaryCondition::Kind::temperature;
+  bore.temperature_K = 350.0;
+  air.kind = BoundaryCondition::Kind::convection;
+  air.heat_transfer_W_per_m2K = 200.0;
+  air.temperature_K = 300.0;
+  pb.boundaries = {{"inner_bore", bore}, {"outer_outer", air}};
+  const Solution s = solve_steady(rig.mesh, pb);
+  const double L = 0.05, R1 = std::log(2.0) / (2 * pi * 40.0 * L), R2 = std::log(2.0) / (2 * pi * 15.0 * L);
+  const double R3 = 1.0 / (200.0 * 2 * pi * 0.04 * L), Q = 50.0 / (R1 + R2 + R3);
+  EXPECT_NEAR(s.boundary_outflow_W.at("outer_outer") / Q, 1.0, 1e-3);
+  EXPECT_NEAR(s.boundary_outflow_W.at("inner_bore") / Q, -1.0, 1e-3); // the fixed temperature supplies it
+  const double T_interface = 350.0 - Q * R1, T_mid = T_interface - Q * std::log(1.5) / (2 * pi * 15.0 * L);
+  EXPECT_NEAR(s.at({0.02, 0.025, 0.0}), T_interface, 0.01);
+  EXPECT_NEAR(s.at({0.03, 0.01, 0.0}), T_mid, 0.01);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+}
+
+TEST(Fem, RigModelRefusesOverlappingBlocksAndANegativeRadius) {
+  RigSpec spec;
+  spec.blocks = {{"a", 0.0, 0.02, 0.0, 0.01, 0.0}, {"b", 0.015, 0.03, 0.005, 0.02, 0.0}};
+  const std::string path = testing::TempDir() + "/bad.msh";
+  try {
+    axisymmetric_rig(spec, path, "fem.rig");
+    ADD_FAILURE() << "overlap accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fem.rig"), std::string::npos) << e.what();
+  }
+  spec.blocks = {{"a", -0.01, 0.02, 0.0, 0.01, 0.0}};
+  EXPECT_THROW(axisymmetric_rig(spec, path, "fem.rig"), InputError);
 }

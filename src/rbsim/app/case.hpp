@@ -1,5 +1,7 @@
 #pragma once
 // A loaded, validated case: everything a run needs, in SI units.
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "rbsim/thermal/bearing_network.hpp"
 #include "rbsim/thermal/p1_network.hpp"
 #include "rbsim/thermal/p1_resistances.hpp"
+#include "rbsim/thermal/surface_convection.hpp"
 
 namespace rbsim {
 
@@ -93,15 +96,55 @@ struct DynamicsCase {
 };
 
 /// The [fem] section (docs/case-file.md): the bearing's temperature field by finite elements.
+/// A named surface's boundary condition ([fem.boundary.<surface>]).
+struct FemBoundarySpec {
+  enum class Type { convection, temperature, insulated } type = Type::convection;
+  SurfaceConvection air; ///< convection: the correlation (its speed is set from `speed` at the operating point)
+  std::string speed =
+      "fixed"; ///< cylinder, ball: "inner", "outer", "cage" (the ball set's orbit), "ball" (spin), "fixed"
+  double temperature_K = 0.0; ///< the far-field (convection) or fixed temperature; 0: the ambient
+  double emissivity = 0.0;    ///< convection: grey-body radiation to that temperature as well
+};
+
+/// A named point where the field is reported ([fem.probes]): (r, z) in the rig model, (x, y, z) otherwise.
+struct FemProbe {
+  std::string name;
+  std::array<double, 3> at{};
+};
+
+/// Dimensions of the axisymmetric rig model (model = "rig", [fem.rig]; docs/theory/fem.md "The rig model"): the
+/// bearing rows of the case with spacers between them, the shaft (solid, of the bore's diameter), the housing and a
+/// base plate.
+struct FemRig {
+  double bearing_width_m = 0.0;          ///< ring width B (both rings)
+  double bearing_spacing_m = 0.0;        ///< between the rows' centres (default: bearing.row_spacing)
+  double shaft_left_m = 0.0;             ///< shaft beyond the housing's left face (z < 0, the drive side)
+  double shaft_right_m = 0.0;            ///< beyond the right face
+  double housing_outer_diameter_m = 0.0; ///< housing: a ring around the outer rings and spacer
+  double housing_width_m = 0.0;
+  double housing_conductivity = 50.0;
+  double plate_length_m = 0.0, plate_width_m = 0.0; ///< base plate (0: none), modelled as a flange of equal area
+  double plate_thickness_m = 0.0;
+  double plate_conductivity = 50.0;
+  double shaft_conductivity = 0.0; ///< 0: the ring material's
+  double contact_layer_m = 0.2e-3; ///< thickness of the heated contact bands on the raceways
+};
+
 struct FemCase {
-  std::string model = "section";  ///< "section": 2D cross-section (per metre of length); "solid": its 3D extrusion
+  std::string model = "section";  ///< "section": 2D cross-section (per metre of length); "solid": its 3D extrusion;
+                                  ///< "rig": axisymmetric bearing(s) + shaft + spacers + housing + base plate
   double size_m = 0.4e-3;         ///< element size away from the contacts
   double film_thickness_m = 2e-6; ///< modelled thickness of the contact film bodies
   int layers = 16;                ///< solid: axial element layers
+  double ring_width_m = 0.0;      ///< solid: outer ring width (0: the needle length; P0: 6.9 mm)
+  double shaft_length_m = 0.0;    ///< solid: shaft length (0: the needle length; P0: 17.3 mm)
   bool film = true;               ///< EHL film conductance (P0 eq. 21) in the contact films; false: perfect contact
   int degree = 1;                 ///< Lagrange Q1 or Q2
   bool vtu = true;                ///< write fem.vtu
   int path_points = 60;           ///< shaft centre to outer surface, through the most loaded needle
+  std::map<std::string, FemBoundarySpec> boundaries; ///< by surface name; the models' defaults where absent
+  std::vector<FemProbe> probes;
+  FemRig rig;
 };
 
 struct Case {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "rbsim/app/fem_boundaries.hpp"
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
@@ -27,7 +28,28 @@ fem::BoundaryCondition convection(double h, double T_K) {
 
 } // namespace
 
+std::string temporary_mesh_path() {
+  static std::atomic<unsigned> calls{0};
+  return (std::filesystem::temp_directory_path() /
+          ("rbsim_fem_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".msh"))
+      .string();
+}
+
+void read_probes(const Case& c, const fem::Solution& solution, FemRun& run) {
+  run.probe_names.clear();
+  run.probes_K.clear();
+  for (const FemProbe& p : c.fem.probes) {
+    try {
+      run.probes_K.push_back(solution.at(p.at));
+    } catch (const ModelError&) {
+      throw InputError("fem.probes." + p.name, "the point lies outside the " + c.fem.model + " model");
+    }
+    run.probe_names.push_back(p.name);
+  }
+}
+
 FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
+  if (c.fem.model == "rig") return run_fem_rig(c, ml);
   const BearingGeometry& g = c.bearing;
   const FemCase& fc = c.fem;
   const BearingNetworkInputs in = bearing_network_inputs(c);
@@ -50,6 +72,8 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   spec.film_thickness_m = fc.film_thickness_m;
   spec.length_m = solid ? g.element_length_m : 0.0;
   spec.layers = fc.layers;
+  spec.ring_length_m = fc.ring_width_m;
+  spec.shaft_length_m = fc.shaft_length_m;
   int most_loaded = 0;
   for (int j = 0; j < Z; ++j) {
     const ElementReport& e = ml.state.elements[j];
@@ -57,21 +81,8 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
     spec.outer_half_width_m.push_back(e.outer.loaded ? e.outer.half_width_m : 0.0);
     if (e.inner.load_N > ml.state.elements[most_loaded].inner.load_N) most_loaded = j;
   }
-  // One file per call: parallel sweeps in one process must not share it.
-  static std::atomic<unsigned> calls{0};
-  const std::string msh = (std::filesystem::temp_directory_path() /
-                           ("rbsim_fem_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".msh"))
-                              .string();
-  fem::NeedleSection section = [&] {
-    try {
-      fem::NeedleSection s = fem::needle_bearing_section(spec, msh);
-      std::filesystem::remove(msh);
-      return s;
-    } catch (...) {
-      std::filesystem::remove(msh);
-      throw;
-    }
-  }();
+  fem::NeedleSection section =
+      with_temporary_mesh_file([&](const std::string& msh) { return fem::needle_bearing_section(spec, msh); });
   run.mesh_s = section.mesh_s;
   run.nodes = section.nodes;
   run.cells = section.mesh.cells();
@@ -113,11 +124,19 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   pb.boundaries["outer_raceway"] = convection(h_oil[2], T_oil);
   pb.boundaries["contact_sides"] = convection(h_oil[1], T_oil);
   if (solid) pb.boundaries["end_faces"] = convection(h_oil[1], T_oil); // the needle ends and ring faces in oil
+  if (section.mesh.boundary_ids().count("shaft_ends") != 0) {
+    // The shaft beyond the bearing: air, free or forced by its own rotation (as the network's exposed shaft).
+    fem::BoundaryCondition shaft_air = convection(0.0, in.ambient_K);
+    const double Ds = 2.0 * spec.shaft_radius_m, ws = c.operating.inner_speed_rad_s;
+    shaft_air.h_of_T_K = [=](double Ts) { return cylinder_air_coefficient(Ts, in.ambient_K, Ds, ws); };
+    pb.boundaries["shaft_ends"] = shaft_air;
+  }
   fem::BoundaryCondition air = convection(0.0, in.ambient_K);
   const double D_out = g.outer_ring_diameter_m, w_out = c.operating.outer_speed_rad_s;
   air.h_of_T_K = [=](double Ts) { return cylinder_air_coefficient(Ts, in.ambient_K, D_out, w_out); };
   air.emissivity = in.outer_surface_emissivity;
   pb.boundaries["outer_surface"] = air;
+  apply_case_boundaries(c, ml.state, section.mesh, pb);
   fem::Options o;
   o.degree = fc.degree;
   auto solution = std::make_shared<fem::Solution>(fem::solve_steady(section.mesh, pb, o));
@@ -148,6 +167,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
     run.path.push_back(
         {r, solution->at({r * std::cos(run.path_azimuth_rad), r * std::sin(run.path_azimuth_rad), z_mid})});
   }
+  read_probes(c, *solution, run);
   run.solution = std::move(solution);
   run.mesh = std::make_shared<const fem::Mesh>(std::move(section.mesh));
   std::sort(run.warnings.begin(), run.warnings.end());

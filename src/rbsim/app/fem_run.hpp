@@ -4,6 +4,7 @@
 // from the losses (or the averaged dynamics), oil and air convection from the correlation library with the settings of
 // the [thermal] bearing network.
 #include <array>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -14,6 +15,14 @@
 #include "rbsim/fem/heat_problem.hpp"
 
 namespace rbsim {
+
+/// One step of the steady coupling of the rig model: the power the FEM was given and what it returned.
+struct FemIteration {
+  double power_W = 0.0;
+  double max_change_K = 0.0; ///< largest change of a body mean or probe from the previous step
+  double inner_ring_K = 0.0, balls_K = 0.0, outer_ring_K = 0.0; ///< body means (the losses' temperatures)
+  std::vector<double> probes_K;                                 ///< in the order of FemRun::probe_names
+};
 
 struct FemRun {
   std::string model; ///< "section" (per metre of length, scaled by the needle length) or "solid"
@@ -27,10 +36,41 @@ struct FemRun {
   double path_azimuth_rad = 0.0;
   std::shared_ptr<const fem::Mesh> mesh;         ///< the solution refers to it: declared first, destroyed last
   std::shared_ptr<const fem::Solution> solution; ///< for fem.vtu
+  std::vector<std::string> probe_names;          ///< [fem.probes], in the case's order
+  std::vector<double> probes_K;
+  std::vector<FemIteration> iterations; ///< rig: the steady fixed point, one entry per FEM solve
   std::vector<std::string> warnings;
 };
 
-/// The field at the case's operating point with the heat of `ml` (per contact).
+/// The field at the case's operating point with the heat of `ml` (per contact); model "rig" runs `run_fem_rig`.
 FemRun run_fem(const Case& c, const MechanicsAndLosses& ml);
+
+/// The axisymmetric rig model (docs/theory/fem.md "The rig model"): bearings, spacers, shaft, housing and base plate,
+/// heat on both raceways of each row, the case's [fem.boundary] conditions, and — with [thermal] coupling — P2's
+/// steady iteration: FEM -> mean ring and ball temperatures -> viscosity -> losses -> FEM, until no body mean or
+/// probe changes by the coupling tolerance. `first` is the heat at the case's own temperatures.
+FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first);
+
+/// Checks of a case's [fem] that need the model's layout but no mesh (run by the case loader): the rig's blocks, its
+/// probes inside them, every [fem.boundary] name one the model can have (InputError naming the key).
+void check_fem_case(const Case& c);
+
+/// A fresh path for a Gmsh file of this process (parallel sweeps must not share one).
+std::string temporary_mesh_path();
+
+/// `build(path)` with a fresh temporary Gmsh file path; the file is removed afterwards, also when `build` throws.
+template <class Build> auto with_temporary_mesh_file(Build&& build) {
+  struct Removed {
+    std::string path;
+    ~Removed() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  } file{temporary_mesh_path()};
+  return build(file.path);
+}
+
+/// The field at each [fem.probes] point into `run` (InputError naming a probe outside the model).
+void read_probes(const Case& c, const fem::Solution& solution, FemRun& run);
 
 } // namespace rbsim

@@ -71,10 +71,7 @@ MechanicsAndLosses heat_source(const Case& c) {
   return out;
 }
 
-namespace {
-/// P1 splits the bearing's total heat into H_i and H_e; heat not located at a contact (cage, drag) is shared in
-/// proportion to the contact heats.
-void p1_heat_split(const LossReport& losses, double* Hi, double* He) {
+void raceway_heat(const LossReport& losses, double* Hi, double* He) {
   double inner = 0.0, outer = 0.0;
   for (double w : losses.element_inner_W) inner += w;
   for (double w : losses.element_outer_W) outer += w;
@@ -83,6 +80,7 @@ void p1_heat_split(const LossReport& losses, double* Hi, double* He) {
   *He = located > 0.0 ? outer * losses.total_W / located : 0.5 * losses.total_W;
 }
 
+namespace {
 double relative_rpm(const Case& c) {
   return std::abs(c.operating.inner_speed_rad_s - c.operating.outer_speed_rad_s) * 60.0 /
          (2.0 * 3.14159265358979323846);
@@ -110,7 +108,7 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
   in.ambient_K = t.ambient_K;
   in.penetration_rate =
       t.penetration_from_fit ? p1_penetration_rate(relative_rpm(c), t.oil_flow_m3_per_s * 60000.0) : t.penetration_rate;
-  p1_heat_split(losses, &in.inner_heat_W, &in.outer_heat_W);
+  raceway_heat(losses, &in.inner_heat_W, &in.outer_heat_W);
   if (penetration_rate != nullptr) *penetration_rate = in.penetration_rate;
   return p1_network(in);
 }
@@ -145,7 +143,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
     BearingNetworkInputs in = bearing_network_inputs(c);
-    p1_heat_split(ml.losses, &in.inner_heat_W, &in.outer_heat_W);
+    raceway_heat(ml.losses, &in.inner_heat_W, &in.outer_heat_W);
     net = bearing_network(c.bearing, ml.state, in, &warnings);
     const SteadyResult s = solve_steady(net);
     out.energy_imbalance_relative = s.energy_imbalance_relative;
@@ -216,7 +214,7 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
     const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K);
     const MechanicsAndLosses ml = heat_source(hot);
     double Hi = 0.0, He = 0.0;
-    p1_heat_split(ml.losses, &Hi, &He);
+    raceway_heat(ml.losses, &Hi, &He);
     set_p1_heat(network, Hi, He);
     out.coupling.push_back({time, ml.losses.total_W, change, hot.bearing.radial_clearance_m, T[N::tank] - 273.15});
   };

@@ -56,6 +56,10 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 /// dynamics (P0's four sources, or Harris's six components on the ball-bearing dynamics).
 MechanicsAndLosses heat_source(const Case& c);
 
+/// The heat of the inner (H_i) and outer (H_e) raceways, as P1 splits it: heat not located at a contact (cage, drag,
+/// viscous) is shared in proportion to the contact heats (equally when there are none).
+void raceway_heat(const LossReport& losses, double* Hi, double* He);
+
 /// The generic bearing network's settings for a case ([thermal] with network = "bearing"): speeds, width and the oil's
 /// properties at its temperature (the heat is set by the caller). Shared by the network and the FEM.
 BearingNetworkInputs bearing_network_inputs(const Case& c);

@@ -1,6 +1,6 @@
 #include "rbsim/fem/gmsh_geometry.hpp"
 
-#include <gmsh.h>
+#include "rbsim/fem/gmsh_session.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,17 +16,6 @@ namespace rbsim::fem {
 
 namespace {
 
-/// Gmsh is a process-wide singleton: initialised for one build, finalised on every exit path.
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize();
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
-
 enum Tag { shaft = 1, needles = 2, outer_ring = 3, first_contact = 10 };
 enum SurfaceTag {
   shaft_surface = 1,
@@ -34,7 +23,8 @@ enum SurfaceTag {
   outer_raceway = 3,
   outer_surface = 4,
   end_faces = 5,
-  contact_sides = 6
+  contact_sides = 6,
+  shaft_ends = 7
 };
 
 } // namespace
@@ -155,10 +145,6 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  gmsh::option::setNumber("Mesh.Algorithm", 6); // frontal-Delaunay (8, the quad variant, crashes in Gmsh 4.8)
-  gmsh::option::setNumber("Mesh.RecombineAll", 1);
-  gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 2); // blossom, full-quad
-  gmsh::option::setNumber("Mesh.ElementOrder", 1);
 
   const bool solid = s.length_m > 0.0;
   // Body of each surface (and, in 3D, of the volume extruded from it).
@@ -189,10 +175,32 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     occ::extrude(inputs, 0.0, 0.0, s.length_m, extruded, {s.layers}, {}, true);
     occ::synchronize();
     std::map<int, int> volume_body;
+    std::map<int, std::vector<std::pair<int, int>>> faces_of; // physical tag -> (bottom, top) faces
     std::size_t k = 0;
-    for (const auto& [d, tag] : extruded)
-      if (d == 3 && k < phys_of_input.size()) volume_body[tag] = phys_of_input[k++];
+    for (std::size_t e = 1; e < extruded.size(); ++e)
+      if (extruded[e].first == 3 && k < phys_of_input.size()) {
+        faces_of[phys_of_input[k]].push_back({inputs[k].second, extruded[e - 1].second}); // top precedes volume
+        volume_body[extruded[e].second] = phys_of_input[k++];
+      }
     if (k != phys_of_input.size()) throw ModelError("fem: the extrusion did not give one volume per surface");
+    // The shaft and the ring longer than the needles (P0 Table 1: ring 6.9 mm, shaft 17.3 mm against 6.8 mm
+    // needles): their end faces extruded outwards by the overhang, at the needles' layer thickness.
+    const auto extend = [&](int phys, double overhang) {
+      if (!(overhang > 0.0)) return;
+      const int n = std::max(1, static_cast<int>(std::lround(overhang / (s.length_m / s.layers))));
+      for (const double direction : {-1.0, 1.0}) {
+        gmsh::vectorpair ends, grown;
+        for (const auto& [bottom, top] : faces_of[phys]) ends.push_back({2, direction < 0.0 ? bottom : top});
+        occ::extrude(ends, 0.0, 0.0, direction * overhang, grown, {n}, {}, true);
+        for (const auto& [d, tag] : grown)
+          if (d == 3) volume_body[tag] = phys;
+      }
+    };
+    const double ring_overhang = 0.5 * (std::max(s.ring_length_m, s.length_m) - s.length_m);
+    const double shaft_overhang = 0.5 * (std::max(s.shaft_length_m, s.length_m) - s.length_m);
+    extend(outer_ring, ring_overhang);
+    extend(shaft, shaft_overhang);
+    occ::synchronize();
     body = volume_body;
   }
   std::map<int, std::vector<int>> groups;
@@ -226,8 +234,10 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     // OpenCASCADE pads bounding boxes by its tolerance (~1e-7 m): compare with a fraction of the length.
     const double tol = 0.01 * s.length_m;
     int group = needle_surface;
-    if (solid && z1 - z0 < tol && (std::abs(z0) < tol || std::abs(z1 - s.length_m) < tol))
-      group = end_faces;
+    if (solid && z1 - z0 < tol)
+      group = end_faces; // every outer face of constant z: the ends of needles, films, ring and shaft
+    else if (solid && owner->second == shaft && (z1 < tol || z0 > s.length_m - tol))
+      group = shaft_ends; // the shaft beyond the needles
     else if (owner->second == shaft)
       group = shaft_surface;
     else if (owner->second == outer_ring)
@@ -237,7 +247,7 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     surfaces[group].push_back(tag);
   }
   const char* surface_names[] = {"",          "shaft_surface", "needle_surface", "outer_raceway", "outer_surface",
-                                 "end_faces", "contact_sides"};
+                                 "end_faces", "contact_sides", "shaft_ends"};
   for (const auto& [group, tags] : surfaces) {
     gmsh::model::addPhysicalGroup(dim - 1, tags, group);
     gmsh::model::setPhysicalName(dim - 1, group, surface_names[group]);
@@ -252,14 +262,7 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     const int k = phys - first_contact;
     (k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) += mass;
   }
-  gmsh::model::mesh::generate(dim);
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coords, parametric;
-  gmsh::model::mesh::getNodes(node_tags, coords, parametric);
-  result.nodes = node_tags.size();
-  check_memory(result.nodes, dim, 1, "fem.mesh_size");
-  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-  gmsh::write(msh_path);
+  result.nodes = mesh_and_write(dim, msh_path, "fem.size");
   result.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

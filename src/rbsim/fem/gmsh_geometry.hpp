@@ -23,12 +23,14 @@ struct NeedleSectionSpec {
   double film_thickness_m = 2e-6; ///< modelled thickness t of the contact film bodies (conductivity scaled to it)
   double length_m = 0.0;          ///< > 0: the section extruded to a 3D model of this axial length (hexahedra)
   int layers = 16;                ///< axial element layers of the 3D model
+  double ring_length_m = 0.0;     ///< 3D: outer ring width, centred on the needles (0 or less: the needle length)
+  double shaft_length_m = 0.0;    ///< 3D: shaft length, centred on the needles (0 or less: the needle length)
 };
 
 /// Names of the section's bodies and surfaces: bodies "shaft", "needles", "outer_ring", "inner_contact_J" and
 /// "outer_contact_J" (J = 0 .. Z-1, needle J at azimuth 2 pi J / Z from +x); surfaces "shaft_surface",
 /// "needle_surface", "outer_raceway", "outer_surface", "contact_sides" (the films' short sides) and, in 3D,
-/// "end_faces".
+/// "end_faces" (every face of constant z) and "shaft_ends" (the shaft's surface beyond the needles, if longer).
 struct NeedleSection {
   Mesh mesh;
   std::vector<double> inner_contact_size, outer_contact_size; ///< film body area (m^2, 2D) or volume (m^3, 3D)

@@ -292,6 +292,15 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
 
   Vector<double> previous(n);
   double assemble_s = 0.0, solve_s = 0.0;
+  // Trilinos objects are made and released under the library lock (parallel sweeps share MPI).
+  struct LockedAmg {
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> p;
+    ~LockedAmg() {
+      const std::scoped_lock release_lock(fem_library_lock());
+      p.reset();
+    }
+    explicit operator bool() const { return p != nullptr; }
+  } amg;
   for (int it = 1;; ++it) {
     const auto t_assemble = std::chrono::steady_clock::now();
     K = 0.0;
@@ -358,14 +367,18 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         if (o.solver == Options::Solver::cg_amg) {
           const std::scoped_lock mpi_lock(fem_library_lock());
           ensure_mpi();
-          TrilinosWrappers::PreconditionAMG amg;
-          TrilinosWrappers::PreconditionAMG::AdditionalData ad;
-          ad.elliptic = true;
-          ad.higher_order_elements = o.degree > 1;
-          ad.smoother_sweeps = 2;
-          ad.aggregation_threshold = 0.02;
-          amg.initialize(K, ad);
-          cg.solve(K, x, F, amg);
+          // The hierarchy of the first Picard step preconditions the later ones: they change only the boundary
+          // terms, so it stays a good (and symmetric positive definite) preconditioner and its setup is paid once.
+          if (!amg) {
+            amg.p = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+            TrilinosWrappers::PreconditionAMG::AdditionalData ad;
+            ad.elliptic = true;
+            ad.higher_order_elements = o.degree > 1;
+            ad.smoother_sweeps = 2;
+            ad.aggregation_threshold = 0.02;
+            amg.p->initialize(K, ad);
+          }
+          cg.solve(K, x, F, *amg.p);
         } else {
           PreconditionSSOR<SparseMatrix<double>> ssor;
           ssor.initialize(K, 1.2);
@@ -468,10 +481,11 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     s.mean_K = surface_integral[id] / surface_area[id];
     out.surfaces[name] = s;
   }
-  double outflow = 0.0;
-  for (const auto& [name, W] : out.boundary_outflow_W) outflow += W;
+  // Relative to the largest heat flow: with fixed temperatures both supplying and taking heat, "in" may be zero.
+  double outflow = 0.0, through = 0.0;
+  for (const auto& [name, W] : out.boundary_outflow_W) outflow += W, through += std::abs(W);
   const double in = out.heat_generated_W + out.heat_flux_in_W;
-  const double scale = std::max({std::abs(in), std::abs(outflow), 1e-300});
+  const double scale = std::max({std::abs(in), through, 1e-300});
   out.energy_imbalance_relative = std::abs(in - outflow) / scale;
   out.impl = std::move(data);
   return out;

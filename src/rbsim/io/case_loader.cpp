@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "rbsim/app/fem_run.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/table_reader.hpp"
@@ -589,6 +590,7 @@ Case build_case(const toml::table& root) {
       TableReader fe(none, "fem");
       c.fem = read_fem_section(fe, c.bearing);
     }
+    check_fem_case(c);
   }
   const bool wants_thermal = std::find(c.analyses.begin(), c.analyses.end(), "thermal") != c.analyses.end();
   if (wants_thermal && !top.has("thermal"))

@@ -244,15 +244,37 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                 {"mesh_s", f.mesh_s},
                 {"solve_s", f.solve_s},
                 {"energy_imbalance_relative", f.energy_imbalance_relative},
-                {"max_temperatures_degC",
-                 {{"outer_raceway", f.surfaces.at("outer_raceway").max_K - 273.15},
-                  {"outer_ring_surface", f.surfaces.at("outer_surface").max_K - 273.15},
-                  {"needles", f.bodies.at("needles").max_K - 273.15},
-                  {"shaft_surface", f.surfaces.at("shaft_surface").max_K - 273.15}}},
                 {"bodies", bodies},
-                {"surfaces", surfaces},
-                {"path_azimuth_deg", f.path_azimuth_rad * 180.0 / constants::pi},
-                {"path", path}};
+                {"surfaces", surfaces}};
+    if (f.model != "rig") {
+      j["fem"]["max_temperatures_degC"] = {{"outer_raceway", f.surfaces.at("outer_raceway").max_K - 273.15},
+                                           {"outer_ring_surface", f.surfaces.at("outer_surface").max_K - 273.15},
+                                           {"needles", f.bodies.at("needles").max_K - 273.15},
+                                           {"shaft_surface", f.surfaces.at("shaft_surface").max_K - 273.15}};
+      j["fem"]["path_azimuth_deg"] = f.path_azimuth_rad * 180.0 / constants::pi;
+      j["fem"]["path"] = path;
+    }
+    nlohmann::json probes = nlohmann::json::object();
+    for (std::size_t k = 0; k < f.probe_names.size(); ++k) probes[f.probe_names[k]] = f.probes_K[k] - 273.15;
+    j["fem"]["probes_degC"] = probes;
+    if (!f.iterations.empty()) {
+      nlohmann::json steps = nlohmann::json::array();
+      for (std::size_t k = 0; k < f.iterations.size(); ++k) {
+        const FemIteration& it = f.iterations[k];
+        nlohmann::json at = nlohmann::json::object();
+        for (std::size_t p = 0; p < f.probe_names.size(); ++p) at[f.probe_names[p]] = it.probes_K[p] - 273.15;
+        steps.push_back({{"iteration", k + 1},
+                         {"power_W", it.power_W},
+                         {"max_change_K", it.max_change_K},
+                         {"inner_ring_mean_degC", it.inner_ring_K - 273.15},
+                         {"balls_mean_degC", it.balls_K - 273.15},
+                         {"outer_ring_mean_degC", it.outer_ring_K - 273.15},
+                         {"probes_degC", at}});
+      }
+      j["fem"]["iterations"] = steps;
+      if (f.iterations.size() > 1)
+        j["fem"]["second_step_power_drop"] = 1.0 - f.iterations[1].power_W / f.iterations[0].power_W;
+    }
     if (!f.warnings.empty()) j["fem"]["warnings"] = f.warnings;
   }
   if (!r.slip_series.empty()) {
@@ -466,7 +488,21 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
     std::ostringstream os;
     os << std::setprecision(10) << "radius_m,T_degC\n";
     for (const auto& [radius, T] : r.fem->path) os << radius << "," << T - 273.15 << "\n";
-    write_file_atomically(dir / "fem_path.csv", os.str());
+    if (!r.fem->path.empty()) write_file_atomically(dir / "fem_path.csv", os.str());
+    if (!r.fem->iterations.empty()) {
+      std::ostringstream it;
+      it << "iteration,power_W,max_change_K,inner_ring_mean_degC,balls_mean_degC,outer_ring_mean_degC";
+      for (const std::string& name : r.fem->probe_names) it << "," << name << "_degC";
+      it << "\n";
+      for (std::size_t k = 0; k < r.fem->iterations.size(); ++k) {
+        const FemIteration& step = r.fem->iterations[k];
+        it << k + 1 << "," << step.power_W << "," << step.max_change_K << "," << step.inner_ring_K - 273.15 << ","
+           << step.balls_K - 273.15 << "," << step.outer_ring_K - 273.15;
+        for (double T : step.probes_K) it << "," << T - 273.15;
+        it << "\n";
+      }
+      write_file_atomically(dir / "fem_iterations.csv", it.str());
+    }
     if (c.fem.vtu) r.fem->solution->write_vtu((dir / "fem.vtu").string());
   }
   write_file_atomically(dir / "summary.json", json_text);

@@ -61,11 +61,18 @@ std::map<std::string, double> main_outputs(const Results& r) {
     for (std::size_t i = 0; i < r.thermal->names.size(); ++i)
       o["thermal.temperatures_degC." + r.thermal->names[i]] = r.thermal->T_degC.back()[i];
   if (r.fem) {
-    o["fem.max_temperatures_degC.outer_raceway"] = r.fem->surfaces.at("outer_raceway").max_K - 273.15;
-    o["fem.max_temperatures_degC.outer_ring_surface"] = r.fem->surfaces.at("outer_surface").max_K - 273.15;
-    o["fem.max_temperatures_degC.needles"] = r.fem->bodies.at("needles").max_K - 273.15;
-    o["fem.max_temperatures_degC.shaft_surface"] = r.fem->surfaces.at("shaft_surface").max_K - 273.15;
-    o["fem.heat_W"] = r.fem->heat_W;
+    const FemRun& f = *r.fem;
+    if (f.model != "rig") {
+      o["fem.max_temperatures_degC.outer_raceway"] = f.surfaces.at("outer_raceway").max_K - 273.15;
+      o["fem.max_temperatures_degC.outer_ring_surface"] = f.surfaces.at("outer_surface").max_K - 273.15;
+      o["fem.max_temperatures_degC.needles"] = f.bodies.at("needles").max_K - 273.15;
+      o["fem.max_temperatures_degC.shaft_surface"] = f.surfaces.at("shaft_surface").max_K - 273.15;
+    } else {
+      o["fem.iterations"] = static_cast<double>(f.iterations.size());
+    }
+    for (std::size_t k = 0; k < f.probe_names.size(); ++k)
+      o["fem.probes_degC." + f.probe_names[k]] = f.probes_K[k] - 273.15;
+    o["fem.heat_W"] = f.heat_W;
   }
   return o;
 }
