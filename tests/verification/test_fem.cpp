@@ -358,3 +358,32 @@ TEST(Fem, RigModelRefusesOverlappingBlocksAndANegativeRadius) {
   spec.blocks = {{"a", -0.01, 0.02, 0.0, 0.01, 0.0}};
   EXPECT_THROW(axisymmetric_rig(spec, path, "fem.rig"), InputError);
 }
+
+// Transient: a small steel block (k large, Biot 2e-4) cooling by convection from 400 K to 300 K follows the lumped
+// solution T = T_inf + (T0 - T_inf) exp(-t/tau), tau = rho c V / (h A); implicit Euler's error falls at order 1 in
+// the step, and every step's heat balance (lost = released from storage) holds to solver tolerance.
+TEST(Fem, TransientBlockCoolsAsTheLumpedSolutionAtOrderOne) {
+  const double a = 0.02, k = 400.0, h = 4.0, rho_c = 3.6e6; // planar: per metre of depth
+  const Mesh mesh = Mesh::rectangle(Geometry::planar, 0.0, a, 0.0, a, 4, 4);
+  Problem pb;
+  pb.materials["body"] = {k, 0.0, {}, rho_c};
+  BoundaryCondition air;
+  air.kind = BoundaryCondition::Kind::convection;
+  air.heat_transfer_W_per_m2K = h;
+  air.temperature_K = 300.0;
+  for (const char* side : {"left", "right", "bottom", "top"}) pb.boundaries[side] = air;
+  const double tau = rho_c * a * a / (h * 4.0 * a), t_end = tau;
+  const double exact = 300.0 + 100.0 * std::exp(-t_end / tau);
+  std::vector<double> errors;
+  for (int steps : {20, 40, 80}) {
+    const std::vector<Solution> fields = solve_transient(mesh, pb, 400.0, t_end / steps, steps, steps);
+    ASSERT_EQ(fields.size(), 1u);
+    errors.push_back(std::abs(fields.back().bodies.at("body").mean_K - exact));
+    EXPECT_LT(fields.back().energy_imbalance_relative, 1e-8);
+    EXPECT_LT(fields.back().heat_stored_W, 0.0); // cooling
+  }
+  expect_order(errors, 1.0, "implicit Euler");
+  EXPECT_LT(errors.back(), 0.01 * 100.0);
+  pb.materials["body"].heat_capacity_J_per_m3K = 0.0;
+  EXPECT_THROW(solve_transient(mesh, pb, 400.0, 1.0, 1, 1), InputError);
+}

@@ -33,8 +33,9 @@ struct BoundaryCondition {
 
 struct Material {
   double conductivity_W_per_mK = 0.0;
-  double heat_W_per_m3 = 0.0; ///< volumetric source
-  Field heat_field;           ///< if set, replaces heat_W_per_m3
+  double heat_W_per_m3 = 0.0;           ///< volumetric source
+  Field heat_field;                     ///< if set, replaces heat_W_per_m3
+  double heat_capacity_J_per_m3K = 0.0; ///< rho c (transient problems only)
 };
 
 /// A triangulated domain with named bodies (material ids) and named boundaries (boundary ids); built by the
@@ -115,7 +116,8 @@ public:
   double heat_generated_W = 0.0;                    ///< volumetric sources
   double heat_flux_in_W = 0.0;                      ///< through heat_flux boundaries
   std::map<std::string, double> boundary_outflow_W; ///< convection/radiation and fixed-temperature boundaries
-  double energy_imbalance_relative = 0.0;           ///< |in - out| / max(in, out)
+  double heat_stored_W = 0.0;                       ///< transient: rate of heat stored over the last step
+  double energy_imbalance_relative = 0.0;           ///< |in - out - stored| / the largest heat flow
   std::map<std::string, RangeStats> bodies, surfaces;
   double setup_s = 0.0, assemble_s = 0.0, solve_s = 0.0;
 
@@ -142,5 +144,12 @@ std::mutex& fem_library_lock();
 /// radiation is on. Throws InputError for a body without material or a boundary name the mesh lacks, SolverError if
 /// CG or the Picard iteration does not converge.
 Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& options = {});
+
+/// Transient conduction rho c dT/dt = div(k grad T) + q from a uniform `initial_K`, by implicit (backward) Euler:
+/// `steps` steps of `step_s`, each the steady problem with the storage term rho c (T - T_old) / dt (Picard iterations
+/// within a step when h depends on T). Every body needs heat_capacity_J_per_m3K > 0. Returns the field after every
+/// `every`-th step and after the last (each refers to `mesh`); the energy balance of each includes the stored heat.
+std::vector<Solution> solve_transient(const Mesh& mesh, const Problem& problem, double initial_K, double step_s,
+                                      int steps, int every, const Options& options = {});
 
 } // namespace rbsim::fem

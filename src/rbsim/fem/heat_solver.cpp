@@ -177,8 +177,16 @@ template <int dim> struct SolutionData : Solution::Impl {
   }
 };
 
+/// One implicit Euler step: the storage term's step and the previous field (null: uniform initial_K).
+struct TransientStep {
+  double dt = 0.0;
+  const dealii::Vector<double>* T_old = nullptr;
+  double initial_K = 0.0;
+};
+
 template <int dim>
-Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const Problem& problem, const Options& o) {
+Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const Problem& problem, const Options& o,
+               const TransientStep* step = nullptr) {
   using namespace dealii;
   const auto t_setup = std::chrono::steady_clock::now();
   const bool axi = mesh.geometry() == Geometry::axisymmetric;
@@ -192,6 +200,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       throw InputError("fem.materials", "the body \"" + name + "\" of the mesh has no material");
     if (!(it->second.conductivity_W_per_mK > 0.0))
       throw InputError("fem.materials." + name + ".conductivity", "must be positive");
+    if (step != nullptr && !(it->second.heat_capacity_J_per_m3K > 0.0))
+      throw InputError("fem.materials." + name + ".heat_capacity", "must be positive for a transient problem");
     material_of[id] = &it->second;
   }
   for (const auto& [name, m] : problem.materials)
@@ -258,6 +268,16 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     if (bc.kind != BoundaryCondition::Kind::heat_flux) T_start += bc.temperature_K, ++boundary_count;
   }
   data->T = boundary_count > 0 ? T_start / boundary_count : 293.15;
+  // A transient step starts from the previous field (same mesh and degree: the same DoF numbering).
+  Vector<double> T_old;
+  if (step != nullptr) {
+    T_old.reinit(n);
+    if (step->T_old != nullptr && step->T_old->size() == n)
+      T_old = *step->T_old;
+    else
+      T_old = step->initial_K;
+    data->T = T_old;
+  }
   constraints.distribute(data->T);
 
   Solution out;
@@ -275,7 +295,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   FullMatrix<double> Ke(per_cell, per_cell);
   Vector<double> Fe(per_cell);
   std::vector<types::global_dof_index> dofs(per_cell);
-  std::vector<double> T_q(face_quad.size());
+  std::vector<double> T_q(face_quad.size()), T_old_q(quad.size());
 
   // h of a convection face at the previous iterate: h(T) or h, plus the linearised radiation.
   const auto h_effective = [](const BoundaryCondition& bc, double T) {
@@ -312,13 +332,18 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       fv.reinit(cell);
       Ke = 0.0;
       Fe = 0.0;
+      if (step != nullptr) fv.get_function_values(T_old, T_old_q);
+      const double storage = step != nullptr ? mat.heat_capacity_J_per_m3K / step->dt : 0.0;
       for (unsigned q = 0; q < quad.size(); ++q) {
         const Point x = to_point(fv.quadrature_point(q));
         const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
-        const double source = mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3;
+        const double source =
+            (mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3) + (step != nullptr ? storage * T_old_q[q] : 0.0);
         for (unsigned i = 0; i < per_cell; ++i) {
           for (unsigned j = 0; j < per_cell; ++j)
-            Ke(i, j) += mat.conductivity_W_per_mK * (fv.shape_grad(i, q) * fv.shape_grad(j, q)) * w;
+            Ke(i, j) += (mat.conductivity_W_per_mK * (fv.shape_grad(i, q) * fv.shape_grad(j, q)) +
+                         storage * fv.shape_value(i, q) * fv.shape_value(j, q)) *
+                        w;
           Fe(i) += source * fv.shape_value(i, q) * w;
         }
       }
@@ -436,10 +461,13 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     const Material& mat = *material_of.at(body);
     fv.reinit(cell);
     fv.get_function_values(data->T, T_cell);
+    if (step != nullptr) fv.get_function_values(T_old, T_old_q);
     for (unsigned q = 0; q < quad.size(); ++q) {
       const Point x = to_point(fv.quadrature_point(q));
       const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
       out.heat_generated_W += revolution * (mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3) * w;
+      if (step != nullptr)
+        out.heat_stored_W += revolution * mat.heat_capacity_J_per_m3K * (T_cell[q] - T_old_q[q]) / step->dt * w;
       body_volume[body] += w;
       body_integral[body] += T_cell[q] * w;
     }
@@ -485,8 +513,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   double outflow = 0.0, through = 0.0;
   for (const auto& [name, W] : out.boundary_outflow_W) outflow += W, through += std::abs(W);
   const double in = out.heat_generated_W + out.heat_flux_in_W;
-  const double scale = std::max({std::abs(in), through, 1e-300});
-  out.energy_imbalance_relative = std::abs(in - outflow) / scale;
+  const double scale = std::max({std::abs(in), through, std::abs(out.heat_stored_W), 1e-300});
+  out.energy_imbalance_relative = std::abs(in - outflow - out.heat_stored_W) / scale;
   out.impl = std::move(data);
   return out;
 }
@@ -507,6 +535,35 @@ Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& o
   const Mesh::Impl& m = mesh.impl();
   if (m.tria3) return solve<3>(*m.tria3, mesh, problem, options);
   return solve<2>(*m.tria2, mesh, problem, options);
+}
+
+namespace {
+
+template <int dim>
+std::vector<Solution> transient(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const Problem& problem,
+                                double initial_K, double dt, int steps, int every, const Options& o) {
+  if (!(dt > 0.0) || steps < 1 || every < 1)
+    throw InputError("fem.transient", "needs a positive step, at least one step and a positive output interval");
+  std::vector<Solution> out;
+  Solution scratch; // the latest field when it is not an output
+  const dealii::Vector<double>* T_previous = nullptr;
+  for (int k = 1; k <= steps; ++k) {
+    const TransientStep step{dt, T_previous, initial_K};
+    Solution next = solve<dim>(tria, mesh, problem, o, &step);
+    // The fields live on the heap behind Solution::impl: the pointer stays valid as the vector grows.
+    Solution& kept = k % every == 0 || k == steps ? out.emplace_back(std::move(next)) : (scratch = std::move(next));
+    T_previous = &dynamic_cast<const SolutionData<dim>&>(*kept.impl).T;
+  }
+  return out;
+}
+
+} // namespace
+
+std::vector<Solution> solve_transient(const Mesh& mesh, const Problem& problem, double initial_K, double step_s,
+                                      int steps, int every, const Options& options) {
+  const Mesh::Impl& m = mesh.impl();
+  if (m.tria3) return transient<3>(*m.tria3, mesh, problem, initial_K, step_s, steps, every, options);
+  return transient<2>(*m.tria2, mesh, problem, initial_K, step_s, steps, every, options);
 }
 
 } // namespace rbsim::fem
