@@ -11,6 +11,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/table_reader.hpp"
 #include "rbsim/coupling/relaxation.hpp"
+#include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/fem/rig_geometry.hpp"
 
 namespace rbsim {
@@ -147,8 +148,7 @@ void check_fem_case(const Case& c) {
       if (!inside) throw InputError("fem.probes." + p.name, "the point lies outside the rig model");
     }
   } else {
-    candidates = {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface",
-                  "contact_sides", "end_faces",      "shaft_ends"};
+    candidates = fem::needle_section_surface_names();
   }
   for (const auto& [surface, spec] : c.fem.boundaries)
     if (std::find(candidates.begin(), candidates.end(), surface) == candidates.end()) {

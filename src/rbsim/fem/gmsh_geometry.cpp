@@ -246,11 +246,9 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
       group = contact_sides; // the films' short sides, in the oil
     surfaces[group].push_back(tag);
   }
-  const char* surface_names[] = {"",          "shaft_surface", "needle_surface", "outer_raceway", "outer_surface",
-                                 "end_faces", "contact_sides", "shaft_ends"};
   for (const auto& [group, tags] : surfaces) {
     gmsh::model::addPhysicalGroup(dim - 1, tags, group);
-    gmsh::model::setPhysicalName(dim - 1, group, surface_names[group]);
+    gmsh::model::setPhysicalName(dim - 1, group, needle_section_surface_names()[group - 1]);
   }
   // Film sizes (for volumetric heat), from the geometry.
   result.inner_contact_size.assign(Z, 0.0);
@@ -268,6 +266,13 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
 }
 
 } // namespace
+
+const std::vector<std::string>& needle_section_surface_names() {
+  // In SurfaceTag order (tag - 1).
+  static const std::vector<std::string> names = {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface",
+                                                 "end_faces",     "contact_sides",  "shaft_ends"};
+  return names;
+}
 
 NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path) {
   NeedleSection section;

@@ -38,6 +38,9 @@ struct NeedleSection {
   double mesh_s = 0.0; ///< geometry and meshing wall time
 };
 
+/// Every surface name a needle section or its 3D model can have (a given mesh has a subset).
+const std::vector<std::string>& needle_section_surface_names();
+
 /// Builds and meshes the section (quadrilaterals in 2D by recombination, hexahedra by extrusion in 3D), writing the
 /// Gmsh file to `msh_path` on the way. Throws InputError for inconsistent dimensions.
 NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path);
