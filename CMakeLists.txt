@@ -63,6 +63,7 @@ add_library(rbsim
   src/rbsim/mechanics/contact_report.cpp
   src/rbsim/mechanics/ball_bearing.cpp
   src/rbsim/mechanics/roller_bearing.cpp
+  src/rbsim/mechanics/ring_equilibrium.cpp
   src/rbsim/mechanics/quasi_static.cpp
   src/rbsim/traction/elastic_limit.cpp
   src/rbsim/traction/traction.cpp

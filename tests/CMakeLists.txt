@@ -21,7 +21,8 @@ rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_fil
             verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp
             verification/test_thermal_network.cpp verification/test_coupling.cpp
             verification/test_bearing_networks.cpp verification/test_slip.cpp
-            verification/test_dynamics.cpp verification/test_ball_dynamics.cpp)
+            verification/test_dynamics.cpp verification/test_ball_dynamics.cpp
+            verification/test_constraints_and_stiffness.cpp)
 add_executable(fem_tests verification/test_fem.cpp validation/test_p0_fem.cpp validation/test_p2_fem.cpp)
 target_link_libraries(fem_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
 target_compile_definitions(fem_tests PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -31,6 +32,16 @@ add_executable(fem_crosscheck fem/fem_crosscheck.cpp)
 target_link_libraries(fem_crosscheck PRIVATE rbsim nlohmann_json::nlohmann_json rbsim_warnings)
 add_test(NAME verification.fem_against_calculix
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fem/calculix_crosscheck.py $<TARGET_FILE:fem_crosscheck>)
+# Operating maps of the quasi-static solvers: the target of zero failures is a known deviation (WILL_FAIL) for the
+# angular-contact pairs; the second test bounds today's failures so that they cannot grow unnoticed.
+add_executable(robustness_tests robustness/test_quasi_static_map.cpp)
+target_link_libraries(robustness_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
+target_compile_definitions(robustness_tests PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME robustness.quasi_static_map_failures_bounded
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.FailuresBoundedAndOnlyInPairs)
+add_test(NAME robustness.known_deviation.quasi_static_map_zero_failures
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.ZeroFailuresOverEveryOperatingMap)
+set_tests_properties(robustness.known_deviation.quasi_static_map_zero_failures PROPERTIES WILL_FAIL TRUE)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
             validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp)

@@ -114,6 +114,11 @@ int sweep_command(const std::string& case_path, const std::vector<std::string>& 
   for (const auto& p : points) failed += p.ok ? 0 : 1;
   std::cout << "rbsim: sweep of '" << c.name << "': " << points.size() << " points, " << failed
             << " failed; written to " << (dir / "sweep.csv").string() << "\n";
+  if (failed > 0 && failed == points.size()) {
+    // Nothing was computed: a script must not take an all-failed table for results (exit 3, a model/solver failure).
+    std::cerr << "rbsim: every point of the sweep failed; the first error: " << points.front().error << "\n";
+    return 3;
+  }
   return 0;
 }
 

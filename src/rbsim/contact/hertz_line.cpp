@@ -29,6 +29,15 @@ double palmgren_load(double approach_m, double length_m, double Ep) {
   return palmgren_stiffness_SI(length_m, Ep) * std::pow(approach_m, palmgren_exponent);
 }
 
+double lamina_stiffness_SI(double length_m, int laminae, double Ep) {
+  return palmgren_stiffness_SI(length_m, Ep) / laminae;
+}
+
+double lamina_approach(double lamina_load_N, double length_m, int laminae, double Ep) {
+  if (lamina_load_N <= 0.0) return 0.0;
+  return std::pow(lamina_load_N / lamina_stiffness_SI(length_m, laminae, Ep), 1.0 / palmgren_exponent);
+}
+
 double palmgren_approach(double load_N, double length_m, double Ep) {
   if (load_N <= 0.0) return 0.0;
   return std::pow(load_N / palmgren_stiffness_SI(length_m, Ep), 1.0 / palmgren_exponent);

@@ -15,6 +15,11 @@ HertzLineResult hertz_line(double load_per_length_N_per_m, double Rx_m, double r
 double palmgren_stiffness_SI(double length_m, double reduced_modulus_Pa);
 inline constexpr double palmgren_exponent = 10.0 / 9.0;
 double palmgren_load(double approach_m, double length_m, double reduced_modulus_Pa);
+/// Stiffness of one of n laminae of a roller of effective length l (ISO/TS 16281): 1/n of the whole roller's,
+/// q_k = (K(l)/n) delta_k^(10/9), so that a uniformly loaded roller gives Palmgren's law whatever n.
+double lamina_stiffness_SI(double length_m, int laminae, double reduced_modulus_Pa);
+/// Approach of a lamina carrying q (N) on a roller of length l cut into n laminae.
+double lamina_approach(double lamina_load_N, double length_m, int laminae, double reduced_modulus_Pa);
 double palmgren_approach(double load_N, double length_m, double reduced_modulus_Pa);
 
 } // namespace rbsim

@@ -48,7 +48,7 @@ NeedleDynamicsModel::NeedleDynamicsModel(const BearingGeometry& g, const Lubrica
                (g.outer_ring_diameter_m * g.outer_ring_diameter_m - 4.0 * r_o_ * r_o_) * L_;
   Ep_ = reduced_modulus(g.ring_material, g.element_material);
   const int n = std::max(1, g.slices);
-  slice_stiffness_ = palmgren_stiffness_SI(L_ / n, Ep_);
+  slice_stiffness_ = lamina_stiffness_SI(L_, n, Ep_); // ISO/TS 16281 laminae
   // Slices of equal crown drop (a symmetric profile pairs them, a flat middle shares one) are evaluated once and
   // counted with their multiplicity when the contact is not tilted: half the powers in the right-hand side.
   for (int k = 0; k < n; ++k) {
@@ -504,7 +504,7 @@ std::vector<double> NeedleDynamicsModel::initial_state(const QuasiStaticResult& 
     double* s = y.data() + layout_.needle(j);
     const int n = std::max(1, g_.slices);
     const auto approach = [&](const ContactReport& c) {
-      return c.loaded ? palmgren_approach(c.load_N / n, L_ / n, Ep_) : 0.0;
+      return c.loaded ? lamina_approach(c.load_N / n, L_, n, Ep_) : 0.0;
     };
     const double c = std::cos(e.azimuth_rad), sn = std::sin(e.azimuth_rad);
     // Loaded needles from their shaft contact; the others resting on the outer raceway (centrifugal force).

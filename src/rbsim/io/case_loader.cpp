@@ -197,13 +197,61 @@ OperatingPoint read_operating(TableReader& o, bool load_from_shaft) {
   op.outer_speed_rad_s = o.quantity("outer_ring_speed", d::angular_speed);
   if (load_from_shaft && o.has("radial_load"))
     throw InputError(o.key_path("radial_load"), "is computed from the shaft loads of [slip.shaft]: remove it");
+  const auto conflict = [&](const char* load_key, const char* held_key) {
+    if (o.has(load_key) && o.has(held_key))
+      throw InputError(o.key_path(held_key),
+                       "holds the DOF that " + o.key_path(load_key) +
+                           " loads: give the load (free DOF) or the displacement (held), not both");
+  };
+  const bool radial_held =
+      o.has("radial_displacement") || o.has("radial_displacement_y") || o.has("radial_displacement_z");
+  if (load_from_shaft && radial_held)
+    throw InputError(o.key_path(o.has("radial_displacement") ? "radial_displacement" : "radial_displacement_y"),
+                     "the radial load comes from the shaft loads of [slip.shaft]: the radial position cannot be held");
   if (!load_from_shaft) {
-    op.radial_load_N = o.quantity("radial_load", d::force);
+    op.radial_load_N = radial_held ? o.quantity_or("radial_load", d::force, 0.0) : o.quantity("radial_load", d::force);
     TableReader::require_non_negative(o.key_path("radial_load"), op.radial_load_N, o.shown("radial_load"));
   }
-  op.axial_load_N = o.quantity("axial_load", d::force);
+  op.axial_load_N = o.has("axial_displacement") ? 0.0 : o.quantity("axial_load", d::force);
   op.tilt_moment_Nm = o.quantity_or("tilt_moment", d::moment, 0.0);
   op.radial_load_angle_rad = o.quantity_or("radial_load_angle", d::angle, 0.0);
+  if (o.has("tilt_moment_angle")) op.tilt_moment_angle_rad = o.quantity("tilt_moment_angle", d::angle);
+  // Held DOFs (docs/case-file.md "Held displacements"): a magnitude in a plane (angle, default the radial load's),
+  // or single components; the two forms exclude each other.
+  conflict("axial_load", "axial_displacement");
+  conflict("radial_load", "radial_displacement");
+  conflict("tilt_moment", "tilt");
+  for (const char* k : {"radial_displacement_y", "radial_displacement_z"}) conflict("radial_displacement", k);
+  for (const char* k : {"tilt_y", "tilt_z"}) conflict("tilt", k);
+  if (o.has("axial_displacement")) {
+    op.held[0] = true;
+    op.held_value[0] = o.quantity("axial_displacement", d::length);
+  }
+  const auto held_in_plane = [&](const char* key, const char* angle_key, const units::Dimension& dim, int y, int z,
+                                 bool tilt) {
+    const double v = o.quantity(key, dim);
+    const double phi = o.quantity_or(angle_key, d::angle, op.radial_load_angle_rad);
+    op.held[y] = op.held[z] = true;
+    // A displacement along phi; a tilt in the plane at azimuth phi: (theta_y, theta_z) = theta (-sin phi, cos phi).
+    op.held_value[y] = tilt ? -v * std::sin(phi) : v * std::cos(phi);
+    op.held_value[z] = tilt ? v * std::cos(phi) : v * std::sin(phi);
+  };
+  if (o.has("radial_displacement"))
+    held_in_plane("radial_displacement", "radial_displacement_angle", d::length, 1, 2, false);
+  if (o.has("tilt")) held_in_plane("tilt", "tilt_angle", d::angle, 3, 4, true);
+  const auto held_component = [&](const char* key, const units::Dimension& dim, int k) {
+    if (!o.has(key)) return;
+    op.held[k] = true;
+    op.held_value[k] = o.quantity(key, dim);
+  };
+  held_component("radial_displacement_y", d::length, 1);
+  held_component("radial_displacement_z", d::length, 2);
+  held_component("tilt_y", d::angle, 3);
+  held_component("tilt_z", d::angle, 4);
+  for (const char* k : {"radial_displacement_angle", "tilt_angle"})
+    if (o.has(k) && !o.has(std::string(k).substr(0, std::string(k).size() - 6)))
+      throw InputError(o.key_path(k), "is the direction of " + std::string(k).substr(0, std::string(k).size() - 6) +
+                                          ", which is not given");
   o.finish();
   return op;
 }

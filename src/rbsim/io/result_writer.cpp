@@ -94,6 +94,36 @@ nlohmann::json slip_json(const Case& c, const SlipRun& run) {
   return j;
 }
 
+static nlohmann::json stiffness_order_names() {
+  nlohmann::json names = nlohmann::json::array();
+  for (int i : stiffness_file_order) names.push_back(ring_dof_names[i]);
+  return names;
+}
+
+/// The stiffness matrix in the file order (that of the ring_displacement keys), SI units.
+static nlohmann::json stiffness_rows(const QuasiStaticResult& q) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i : stiffness_file_order) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j : stiffness_file_order) row.push_back(q.stiffness[i][j] + 0.0); // no -0
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+static std::string stiffness_csv(const QuasiStaticResult& q) {
+  std::ostringstream os;
+  os << std::setprecision(12) << "row";
+  for (int j : stiffness_file_order) os << "," << ring_dof_names[j];
+  os << "\n";
+  for (int i : stiffness_file_order) {
+    os << ring_dof_names[i];
+    for (int j : stiffness_file_order) os << "," << q.stiffness[i][j] + 0.0;
+    os << "\n";
+  }
+  return os.str();
+}
+
 nlohmann::json summary_json(const Case& c, const Results& r) {
   nlohmann::json j;
   j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
@@ -112,6 +142,32 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                                {"tilt_y_rad", q.tilt_y_rad},
                                {"tilt_z_rad", q.tilt_z_rad}};
     if (c.bearing.rows() == 2) qs["preload_displacement_m"] = q.preload_displacement_m;
+    qs["solution_path"] = q.solution_path;
+    qs["stiffness_order"] = stiffness_order_names();
+    qs["stiffness_matrix"] = stiffness_rows(q);
+    bool any_held = false;
+    for (bool h : q.held) any_held = any_held || h;
+    if (any_held) {
+      // The loads the held DOFs' constraint applies to the inner ring (applied + constraint + bearing = 0).
+      nlohmann::json reaction;
+      const double* cr = q.constraint_reaction;
+      if (q.held[0]) reaction["axial_N"] = cr[0];
+      if (q.held[1] || q.held[2]) {
+        reaction["radial_y_N"] = cr[1];
+        reaction["radial_z_N"] = cr[2];
+        reaction["radial_N"] = std::hypot(cr[1], cr[2]);
+      }
+      if (q.held[3] || q.held[4]) {
+        reaction["tilt_moment_y_Nm"] = cr[3];
+        reaction["tilt_moment_z_Nm"] = cr[4];
+        reaction["tilt_moment_Nm"] = std::hypot(cr[3], cr[4]);
+      }
+      nlohmann::json held = nlohmann::json::array();
+      for (int k = 0; k < 5; ++k)
+        if (q.held[k]) held.push_back(ring_dof_names[k]);
+      reaction["held"] = held;
+      qs["reaction"] = std::move(reaction);
+    }
     qs["load_zone_half_angle_deg"] = q.load_zone_half_angle_rad * rad_to_deg;
     qs["cage_speed_rpm"] = q.cage_speed_rad_s / constants::rpm_to_rad_per_s;
     qs["inner_ring_expansion_m"] = q.inner_ring_expansion_m;
@@ -405,6 +461,13 @@ std::string console_table(const Case& c, const Results& r) {
   out += fmt::format("  displacement: radial {:.3f} um, axial {:.3f} um, tilt {:.4f} mrad\n",
                      q.radial_displacement_m * 1e6, q.axial_displacement_m * 1e6, q.tilt_rad * 1e3);
   if (c.bearing.rows() == 2) out += fmt::format("  preload displacement: {:.3f} um\n", q.preload_displacement_m * 1e6);
+  out += fmt::format("  stiffness: radial {:.4g} / {:.4g} N/um, axial {:.4g} N/um, tilt {:.4g} / {:.4g} N m/mrad\n",
+                     q.stiffness[1][1] * 1e-6, q.stiffness[2][2] * 1e-6, q.stiffness[0][0] * 1e-6,
+                     q.stiffness[3][3] * 1e-3, q.stiffness[4][4] * 1e-3);
+  for (int k = 0; k < 5; ++k)
+    if (q.held[k])
+      out += fmt::format("  held {}: reaction {:.6g} {}\n", ring_dof_names[k], q.constraint_reaction[k],
+                         k < 3 ? "N" : "N m");
   out += fmt::format("  max load inner/outer: {:.1f} / {:.1f} N, max pressure inner/outer: {:.3f} / {:.3f} GPa\n",
                      q.max_inner_load_N, q.max_outer_load_N, q.max_inner_pressure_Pa * 1e-9,
                      q.max_outer_pressure_Pa * 1e-9);
@@ -478,6 +541,7 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
   if (r.quasi_static) write_file_atomically(dir / "elements.csv", csv);
+  if (r.quasi_static) write_file_atomically(dir / "stiffness.csv", stiffness_csv(*r.quasi_static));
   if (r.thermal && r.thermal->transient)
     write_file_atomically(dir / "thermal_history.csv", thermal_history_csv(*r.thermal, r.losses.front().total_W));
   if (r.slip) write_file_atomically(dir / "slip_orbit.csv", slip_orbit_csv(*r.slip));

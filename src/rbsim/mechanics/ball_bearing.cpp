@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <sstream>
 
+#include "rbsim/core/autodiff.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/newton.hpp"
 #include "rbsim/mechanics/contact_report.hpp"
+#include "rbsim/mechanics/ring_equilibrium.hpp"
 #include "rbsim/mechanics/ring_expansion.hpp"
 
 namespace rbsim {
@@ -59,11 +63,14 @@ std::vector<double> stiffness_table(double D, double dm, double Ry, double Ep, d
   return cache.back().table;
 }
 
-double table_stiffness(const std::vector<double>& t, double cos_alpha) {
-  const double s =
-      (std::clamp(cos_alpha, table_cos_min, 1.0) - table_cos_min) / (1.0 - table_cos_min) * table_intervals;
-  const int i = std::min(static_cast<int>(s), table_intervals - 1);
-  const double w = s - i;
+/// K at cos(alpha) by linear interpolation in the table; outside [0.4, 1] the end value (no derivative).
+template <class T> T table_stiffness(const std::vector<double>& t, const T& cos_alpha) {
+  const double c = numerics::value_of(cos_alpha);
+  if (!(c > table_cos_min)) return T(t.front()); // also NaN: never an index from it
+  if (c >= 1.0) return T(t.back());
+  const T s = (cos_alpha - table_cos_min) * (table_intervals / (1.0 - table_cos_min));
+  const int i = std::min(static_cast<int>(numerics::value_of(s)), table_intervals - 1);
+  const T w = s - static_cast<double>(i);
   return t[i] * (1.0 - w) + t[i + 1] * w;
 }
 
@@ -72,20 +79,51 @@ struct Row {
   double sign = 1.0;       ///< +1: contact direction along +x; -1: mirrored
 };
 
-struct BallContact {
-  double Q = 0.0, n_xi = 0.0, n_eta = 0.0, delta = 0.0, friction = 0.0;
-  double J[2][2] = {{0, 0}, {0, 0}}; ///< d(-Q n)/dc, the contact's stiffness seen by the ball centre
+/// One ball-raceway contact: load, unit normal (from the groove centre through the ball centre to the contact),
+/// approach and the friction force that carries the gyroscopic moment (along t = (-n_eta, n_xi)).
+template <class T> struct Contact { T Q, n_xi, n_eta, delta, friction; };
+
+/// Everything one ball contributes, as a function of its centre and of the inner groove centres.
+template <class T> struct BallEvaluation {
+  std::array<Contact<T>, max_inner_centres> inner;
+  Contact<T> outer;
+  T g[2];                           ///< net force on the ball (zero at its equilibrium)
+  T ring[max_inner_centres][2];     ///< force of inner contact k on the inner ring, (xi, eta)
+  T centrifugal, gyroscopic_moment; ///< F_c (N), M_g (N m)
+  int main_inner = 0;               ///< the inner contact with the largest approach (kinematics, friction)
 };
 
+/// Positions are offsets from the nominal ones (ball centre from (0, d_m/2), each groove centre from its place in
+/// the unloaded bearing): the contact distances are then differences of micrometre-sized numbers plus an exact
+/// constant, so the force balance resolves 1e-13 of the load instead of the round-off of a 0.07 m coordinate.
 struct BallState {
-  double c_xi = 0.0, c_eta = 0.0; ///< ball centre
+  double c_xi = 0.0, c_eta = 0.0; ///< ball centre offset
   bool initialised = false;
-  std::array<BallContact, max_inner_centres> inner{};
-  BallContact outer{};
-  BallKinematics kin{};
-  double centrifugal = 0.0;
-  double J[2][2] = {{0, 0}, {0, 0}}; ///< dg/dc of the normal forces at the solution
+  double C_xi[max_inner_centres] = {0, 0}, C_eta[max_inner_centres] = {0, 0}; ///< inner groove centre offsets
+  BallEvaluation<double> eval{};                                              ///< at (c, C)
 };
+
+template <class T> T zero_like() { return T(0.0); }
+
+/// Contact with groove centre C shifted by (C_xi, C_eta), ball centre at (0, Rc) + (cx, ce).
+template <class T>
+void contact_force(const GrooveCentre& C, double Rc, const T& C_xi, const T& C_eta, const T& cx, const T& ce,
+                   Contact<T>& out) {
+  using std::sqrt;
+  const T dx = (cx - C_xi) - C.xi, de = (ce - C_eta) + (Rc - C.eta);
+  const T rho = sqrt(dx * dx + de * de);
+  out.n_xi = dx / rho;
+  out.n_eta = de / rho;
+  out.delta = rho - C.free_distance;
+  out.friction = zero_like<T>();
+  if (numerics::value_of(out.delta) > 0.0) {
+    const T cos_alpha = numerics::value_of(out.n_eta) >= 0.0 ? out.n_eta : T(-out.n_eta);
+    const T K = table_stiffness(*C.stiffness_table, cos_alpha);
+    out.Q = K * out.delta * sqrt(out.delta);
+  } else {
+    out.Q = zero_like<T>();
+  }
+}
 
 class BallBearingModel {
 public:
@@ -146,26 +184,36 @@ public:
       for (int j = 0; j < Z; ++j) {
         const double psi = 2.0 * constants::pi * j / Z;
         psi_.push_back(psi);
+        cos_psi_.push_back(std::cos(psi));
+        sin_psi_.push_back(std::sin(psi));
         row_of_.push_back(static_cast<int>(r));
       }
     state_.resize(psi_.size());
+    Rc_ = Rc;
     mass_ = g.element_mass_kg();
     inertia_ = g.element_inertia_kg_m2();
-    // Rotating ring expansion (P2 extended model).
-    const RingExpansions expansion = ring_expansions(g, op.inner_speed_rad_s, op.outer_speed_rad_s, o.ring_expansion);
-    inner_expansion_ = expansion.inner_m;
-    outer_expansion_ = expansion.outer_m;
-    spinning_ = op.inner_speed_rad_s != 0.0 || op.outer_speed_rad_s != 0.0;
+    lambda_o_ = o.race_control == RaceControl::outer ? 2.0 : (o.race_control == RaceControl::inner ? 0.0 : 1.0);
+    set_speed_scale(1.0);
   }
 
   [[nodiscard]] int unknowns() const { return g_.preload.kind == PreloadKind::spring_force ? 6 : 5; }
   [[nodiscard]] std::size_t ball_count() const { return psi_.size(); }
   [[nodiscard]] double inner_expansion() const { return inner_expansion_; }
+  [[nodiscard]] double outer_expansion() const { return outer_expansion_; }
   /// Forget the balls' last positions (a new start of the ring's equilibrium).
   void reset_balls() {
     for (BallState& s : state_) s.initialised = false;
   }
-  [[nodiscard]] double outer_expansion() const { return outer_expansion_; }
+  /// Speed continuation: ring speeds (and with them centrifugal force, gyroscopic moment, ring expansion) scaled.
+  void set_speed_scale(double s) {
+    wi_ = s * op_.inner_speed_rad_s;
+    wo_ = s * op_.outer_speed_rad_s;
+    const RingExpansions expansion = ring_expansions(g_, wi_, wo_, o_.ring_expansion);
+    inner_expansion_ = expansion.inner_m;
+    outer_expansion_ = expansion.outer_m;
+    spinning_ = wi_ != 0.0 || wo_ != 0.0;
+  }
+  [[nodiscard]] bool spinning() const { return op_.inner_speed_rad_s != 0.0 || op_.outer_speed_rad_s != 0.0; }
   void set_preload_offset(double d) { preload_offset_ = d; }
   [[nodiscard]] double preload_offset() const { return preload_offset_; }
   [[nodiscard]] const BallState& state(std::size_t b) const { return state_[b]; }
@@ -174,214 +222,317 @@ public:
   [[nodiscard]] double row_position(std::size_t b) const { return rows_[row_of_[b]].x_position; }
   [[nodiscard]] double row_sign(std::size_t b) const { return rows_[row_of_[b]].sign; }
   [[nodiscard]] int inner_count() const { return inner_count_; }
-  [[nodiscard]] double free_distance_inner() const { return inner_[0].free_distance; }
   [[nodiscard]] const GrooveCentre& inner_centre(int k) const { return inner_[k]; }
   [[nodiscard]] const GrooveCentre& outer_centre() const { return outer_; }
   void set_force_scale(double s) { force_scale_ = s; }
 
+  /// Kinematics of ball b at its last solution (reports).
+  [[nodiscard]] BallKinematics kinematics(std::size_t b) const {
+    const BallState& s = state_[b];
+    const Contact<double>& in = s.eval.inner[s.eval.main_inner];
+    const bool far = in.delta < -0.75 * inner_[s.eval.main_inner].free_distance; // as in evaluate()
+    const ContactNormal ni =
+        far ? ContactNormal{-s.eval.outer.n_xi, -s.eval.outer.n_eta} : ContactNormal{in.n_xi, in.n_eta};
+    return ball_kinematics(wi_, wo_, g_.element_diameter_m, Rc_ + s.c_eta, ni,
+                           ContactNormal{s.eval.outer.n_xi, s.eval.outer.n_eta}, o_.race_control, inertia_);
+  }
+
   /// Total reaction of the balls on the inner ring for the unknowns x; fills out[0..4] (Fx, Fy, Fz, My, Mz) and,
-  /// for a spring preload, out[5] = axial load carried by row 2 (in its own contact direction).
-  bool reaction(const Eigen::VectorXd& x, double out[6], Eigen::MatrixXd* jacobian = nullptr) {
+  /// for a pair, out[5] = axial load carried by row 2 (in its own contact direction). False if a ball failed.
+  bool reaction(const Eigen::VectorXd& x, double out[6]) {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
-    const int n = unknowns();
-    if (jacobian != nullptr) jacobian->setZero(n, n);
     const double pre = unknowns() == 6 ? x[5] : preload_offset_;
     for (std::size_t b = 0; b < psi_.size(); ++b) {
       const Row& row = rows_[row_of_[b]];
-      const double cp = std::cos(psi_[b]), sp = std::sin(psi_[b]);
-      std::array<GrooveCentre, max_inner_centres> ci{};
-      std::array<std::array<double, 3>, max_inner_centres> point{}; // global X, Y, Z of each inner centre
+      const double cp = cos_psi_[b], sp = sin_psi_[b];
+      BallState& s = state_[b];
       for (int k = 0; k < inner_count_; ++k) {
         const double X = row.x_position + row.sign * inner_[k].xi;
         const double Y = inner_[k].eta * cp, Zc = inner_[k].eta * sp;
-        point[k] = {X, Y, Zc};
         const double ux = x[0] + x[3] * Zc - x[4] * Y;
         const double uy = x[1] + x[4] * X;
         const double uz = x[2] - x[3] * X;
-        ci[k] = inner_[k];
-        ci[k].xi += row.sign * ux + (rows_.size() == 2 ? 0.5 * pre : 0.0);
-        ci[k].eta += uy * cp + uz * sp + inner_expansion_;
+        s.C_xi[k] = row.sign * ux + (rows_.size() == 2 ? 0.5 * pre : 0.0);
+        s.C_eta[k] = uy * cp + uz * sp + inner_expansion_;
       }
-      GrooveCentre co = outer_;
-      co.eta += outer_expansion_;
-      if (!solve_ball(state_[b], ci, co)) return false;
+      if (!solve_ball(s)) return false;
       for (int k = 0; k < inner_count_; ++k) {
-        const BallContact& c = state_[b].inner[k];
-        // Force on the inner ring: +Q n (reaction of -Q n on the ball) minus the friction on the ball.
-        const double f_xi = c.Q * c.n_xi - c.friction * (-c.n_eta);
-        const double f_eta = c.Q * c.n_eta - c.friction * c.n_xi;
+        const double X = row.x_position + row.sign * inner_[k].xi;
+        const double Y = inner_[k].eta * cp, Zc = inner_[k].eta * sp;
+        const double f_xi = s.eval.ring[k][0], f_eta = s.eval.ring[k][1];
         const double Fx = row.sign * f_xi, Fy = f_eta * cp, Fz = f_eta * sp;
         out[0] += Fx;
         out[1] += Fy;
         out[2] += Fz;
-        out[3] += point[k][2] * Fx - point[k][0] * Fz;
-        out[4] += point[k][0] * Fy - point[k][1] * Fx;
+        out[3] += Zc * Fx - X * Fz;
+        out[4] += X * Fy - Y * Fx;
         if (row_of_[b] == 1) out[5] += -f_xi;
       }
-      if (jacobian != nullptr) add_ball_stiffness(state_[b], row, cp, sp, point, *jacobian);
     }
     return true;
   }
 
-  /// Condensed stiffness of one ball on the ring unknowns (static condensation of the ball-centre DOFs):
-  /// dR_k/du = J_k (T_k - dc/du), dc/du = -(dg/dc)^-1 sum_k (-J_k T_k), reaction += T_k^T dR_k/du.
-  /// T_k maps the ring unknowns to the local shift of inner groove centre k; T_k^T maps a local force back to the
-  /// global forces and moments (virtual work). Friction and centrifugal terms are left out (a quasi-Newton matrix).
-  void add_ball_stiffness(const BallState& s, const Row& row, double cp, double sp,
-                          const std::array<std::array<double, 3>, max_inner_centres>& point, Eigen::MatrixXd& K) const {
+  /// Exact Jacobian d(reaction)/dx at the balls' last solution (the x of the last reaction call), by static
+  /// condensation of each ball's centre: dc/dC = -(dg/dc)^-1 dg/dC, dF/du = (dF/dC + dF/dc dc/dC) T, with every
+  /// local derivative (normal forces, contact-angle dependence of K, centrifugal force, gyroscopic friction) by
+  /// forward-mode automatic differentiation of the same code that gives the forces.
+  void jacobian(Eigen::MatrixXd& J) const {
     const int n = unknowns();
-    Eigen::Matrix<double, 2, 6> T[max_inner_centres];
-    Eigen::Matrix<double, 2, 6> dg_du = Eigen::Matrix<double, 2, 6>::Zero();
-    bool any = false;
-    for (int k = 0; k < inner_count_; ++k) {
-      const double X = point[k][0], Y = point[k][1], Zc = point[k][2];
-      T[k] << row.sign, 0, 0, row.sign * Zc, -row.sign * Y, (rows_.size() == 2 ? 0.5 : 0.0), 0, cp, sp, -X * sp, X * cp,
-          0;
-      if (s.inner[k].Q <= 0.0) continue;
-      any = true;
-      const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jk(&s.inner[k].J[0][0]);
-      dg_du -= Jk * T[k];
+    J.setZero(n, n);
+    Eigen::Matrix<double, 6, 6> K = Eigen::Matrix<double, 6, 6>::Zero();
+    for (std::size_t b = 0; b < psi_.size(); ++b) {
+      if (inner_count_ == 1)
+        add_ball_jacobian<4>(b, K);
+      else
+        add_ball_jacobian<6>(b, K);
     }
-    if (!any) return;
-    const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jg(&s.J[0][0]);
-    const double det = Jg.determinant();
-    if (!(std::abs(det) > 0.0)) return;
-    const Eigen::Matrix<double, 2, 6> dc_du = -(Jg.inverse() * dg_du);
-    for (int k = 0; k < inner_count_; ++k) {
-      if (s.inner[k].Q <= 0.0) continue;
-      const Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>> Jk(&s.inner[k].J[0][0]);
-      const Eigen::Matrix<double, 2, 6> dR = Jk * (T[k] - dc_du);
-      const Eigen::Matrix<double, 6, 6> block = T[k].transpose() * dR;
-      K.topLeftCorner(5, n) += block.topLeftCorner(5, n);
-      if (n == 6 && &row == &rows_.back() && rows_.size() == 2) K.row(5) -= dR.row(0).head(n);
-    }
+    J = K.topLeftCorner(n, n);
   }
 
 private:
-  static void contact_force(const GrooveCentre& C, double cx, double ce, BallContact& out, double J[2][2]) {
-    const double dx = cx - C.xi, de = ce - C.eta;
-    const double rho = std::sqrt(dx * dx + de * de);
-    out.n_xi = dx / rho;
-    out.n_eta = de / rho;
-    out.delta = rho - C.free_distance;
-    out.Q = 0.0;
-    out.J[0][0] = out.J[0][1] = out.J[1][0] = out.J[1][1] = 0.0;
-    if (out.delta <= 0.0) return;
-    const double sq = std::sqrt(out.delta);
-    const double K = table_stiffness(*C.stiffness_table, std::abs(out.n_eta));
-    out.Q = K * out.delta * sq;
-    const double dQ = 1.5 * K * sq;
-    const double t = out.Q / rho;
-    // d(-Q n)/dc = -[dQ n n^T + (Q/rho)(I - n n^T)]
-    out.J[0][0] = -(dQ * out.n_xi * out.n_xi + t * (1.0 - out.n_xi * out.n_xi));
-    out.J[0][1] = out.J[1][0] = -(dQ - t) * out.n_xi * out.n_eta;
-    out.J[1][1] = -(dQ * out.n_eta * out.n_eta + t * (1.0 - out.n_eta * out.n_eta));
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b) J[a][b] += out.J[a][b];
+  template <int N> void add_ball_jacobian(std::size_t b, Eigen::Matrix<double, 6, 6>& K) const {
+    constexpr int M = N - 2; // inner-centre coordinates
+    const BallState& s = state_[b];
+    bool loaded = false;
+    for (int k = 0; k < inner_count_; ++k) loaded = loaded || s.eval.inner[k].Q > 0.0;
+    if (!loaded) return;
+    using DN = numerics::Dual<N>;
+    const DN cx = numerics::variable<N>(s.c_xi, 0), ce = numerics::variable<N>(s.c_eta, 1);
+    DN C_xi[max_inner_centres], C_eta[max_inner_centres];
+    for (int k = 0; k < inner_count_; ++k) {
+      C_xi[k] = numerics::variable<N>(s.C_xi[k], 2 + 2 * k);
+      C_eta[k] = numerics::variable<N>(s.C_eta[k], 3 + 2 * k);
+    }
+    BallEvaluation<DN> e;
+    evaluate(cx, ce, C_xi, C_eta, 1.0, e);
+    Eigen::Matrix2d Gc;
+    Eigen::Matrix<double, 2, M> GC;
+    Eigen::Matrix<double, M, 2> Fc;
+    Eigen::Matrix<double, M, M> FC;
+    for (int a = 0; a < 2; ++a) {
+      Gc.row(a) = e.g[a].derivatives().template head<2>().transpose();
+      GC.row(a) = e.g[a].derivatives().template tail<M>().transpose();
+    }
+    for (int k = 0; k < inner_count_; ++k)
+      for (int a = 0; a < 2; ++a) {
+        Fc.row(2 * k + a) = e.ring[k][a].derivatives().template head<2>().transpose();
+        FC.row(2 * k + a) = e.ring[k][a].derivatives().template tail<M>().transpose();
+      }
+    if (!(std::abs(Gc.determinant()) > 0.0)) return;
+    const Eigen::Matrix<double, M, M> dF = FC - Fc * (Gc.inverse() * GC);
+    // T maps the unknowns to the inner groove centres' shifts (rows xi, eta of each centre).
+    const Row& row = rows_[row_of_[b]];
+    const double cp = cos_psi_[b], sp = sin_psi_[b];
+    const double pair = rows_.size() == 2 && unknowns() == 6 ? 0.5 : 0.0;
+    Eigen::Matrix<double, M, 6> T = Eigen::Matrix<double, M, 6>::Zero();
+    for (int k = 0; k < inner_count_; ++k) {
+      const double X = row.x_position + row.sign * inner_[k].xi;
+      const double Y = inner_[k].eta * cp, Zc = inner_[k].eta * sp;
+      T.row(2 * k) << row.sign, 0, 0, row.sign * Zc, -row.sign * Y, pair;
+      T.row(2 * k + 1) << 0, cp, sp, -X * sp, X * cp, 0;
+    }
+    const Eigen::Matrix<double, M, 6> dFdu = dF * T;
+    K.topRows(5) += (T.transpose() * dFdu).topRows(5);
+    if (row_of_[b] == 1)
+      for (int k = 0; k < inner_count_; ++k) K.row(5) -= dFdu.row(2 * k);
   }
 
-  /// Ball equilibrium residual at centre (cx, ce); returns |g| and the Jacobian of the normal forces.
-  double ball_residual(BallState& s, const std::array<GrooveCentre, max_inner_centres>& ci, const GrooveCentre& co,
-                       double cx, double ce, double g[2], double J[2][2]) {
-    J[0][0] = J[0][1] = J[1][0] = J[1][1] = 0.0;
-    g[0] = g[1] = 0.0;
-    int main_inner = 0;
+  /// The ball's forces for centre (cx, ce) and inner groove centres C; `speed_terms` scales the centrifugal force
+  /// and the gyroscopic moment (the per-ball continuation from the static contact problem).
+  template <class T>
+  void evaluate(const T& cx, const T& ce, const T* C_xi, const T* C_eta, double speed_terms,
+                BallEvaluation<T>& e) const {
+    int main = 0;
     for (int k = 0; k < inner_count_; ++k) {
-      contact_force(ci[k], cx, ce, s.inner[k], J);
-      if (s.inner[k].delta > s.inner[main_inner].delta) main_inner = k;
+      contact_force(inner_[k], Rc_, C_xi[k], C_eta[k], cx, ce, e.inner[k]);
+      if (numerics::value_of(e.inner[k].delta) > numerics::value_of(e.inner[main].delta)) main = k;
     }
-    contact_force(co, cx, ce, s.outer, J);
-    s.centrifugal = 0.0;
-    double gyro = 0.0;
-    if (spinning_) {
-      const BallContact& in = s.inner[main_inner];
-      s.kin = ball_kinematics(op_.inner_speed_rad_s, op_.outer_speed_rad_s, g_.element_diameter_m, ce,
-                              ContactNormal{in.n_xi, in.n_eta}, ContactNormal{s.outer.n_xi, s.outer.n_eta},
-                              o_.race_control, inertia_);
-      if (o_.centrifugal) s.centrifugal = mass_ * s.kin.cage_speed_rad_s * s.kin.cage_speed_rad_s * ce;
-      if (o_.gyroscopic) gyro = s.kin.gyroscopic_moment_Nm;
+    contact_force(outer_, Rc_, zero_like<T>(), T(outer_expansion_), cx, ce, e.outer);
+    e.main_inner = main;
+    e.centrifugal = zero_like<T>();
+    e.gyroscopic_moment = zero_like<T>();
+    Contact<T>& in = e.inner[main];
+    const double D = g_.element_diameter_m;
+    if (spinning_ && speed_terms > 0.0) {
+      // The inner contact's normal sets the rolling kinematics; a ball whose centre has come near the inner groove's
+      // centre (a ring far from equilibrium during the iterations) has no defined normal there: it then rolls about
+      // the diameter through its outer contact.
+      const bool far = numerics::value_of(in.delta) < -0.75 * inner_[main].free_distance;
+      const T ni_xi = far ? T(-e.outer.n_xi) : in.n_xi, ni_eta = far ? T(-e.outer.n_eta) : in.n_eta;
+      const BallRotation<T> rot =
+          ball_rotation(wi_, wo_, D, T(ce + Rc_), ni_xi, ni_eta, e.outer.n_xi, e.outer.n_eta, o_.race_control);
+      if (o_.centrifugal) e.centrifugal = (speed_terms * mass_) * rot.cage * rot.cage * (ce + Rc_);
+      if (o_.gyroscopic) e.gyroscopic_moment = (speed_terms * inertia_) * rot.cage * rot.w_eta;
     }
     // Gyroscopic moment carried by friction perpendicular to the normal (t = (-n_eta, n_xi) gives +D/2 f about t):
-    // outer control lambda_o = 2, inner control lambda_i = 2, none: 1 and 1 (Harris).
-    const double lambda_o =
-        o_.race_control == RaceControl::outer ? 2.0 : (o_.race_control == RaceControl::inner ? 0.0 : 1.0);
-    const double lambda_i = 2.0 - lambda_o;
-    const double D = g_.element_diameter_m;
-    for (int k = 0; k < inner_count_; ++k) s.inner[k].friction = 0.0;
-    s.outer.friction = s.outer.Q > 0.0 ? lambda_o * gyro / D : 0.0;
-    BallContact& in = s.inner[main_inner];
-    in.friction = in.Q > 0.0 ? lambda_i * gyro / D : 0.0;
-    const auto add = [&](const BallContact& c) {
-      g[0] += -c.Q * c.n_xi + c.friction * (-c.n_eta);
-      g[1] += -c.Q * c.n_eta + c.friction * c.n_xi;
+    // outer control lambda_o = 2, inner control lambda_i = 2, none: 1 and 1 (Harris); at most mu min(Q_i, Q_o), the
+    // traction that can resist it (a ball touching one raceway only carries none).
+    const T Q_min = numerics::value_of(in.Q) < numerics::value_of(e.outer.Q) ? in.Q : e.outer.Q;
+    const T cap = o_.gyroscopic_traction_limit * Q_min;
+    const auto limited = [&](const T& f) -> T {
+      if (numerics::value_of(f) > numerics::value_of(cap)) return cap;
+      if (numerics::value_of(f) < -numerics::value_of(cap)) return T(-cap);
+      return f;
     };
-    for (int k = 0; k < inner_count_; ++k) add(s.inner[k]);
-    add(s.outer);
-    g[1] += s.centrifugal;
-    return std::sqrt(g[0] * g[0] + g[1] * g[1]);
+    e.outer.friction = limited(T(e.gyroscopic_moment * (lambda_o_ / D)));
+    in.friction = limited(T(e.gyroscopic_moment * ((2.0 - lambda_o_) / D)));
+    e.g[0] = zero_like<T>();
+    e.g[1] = e.centrifugal;
+    const auto add = [&](const Contact<T>& c) {
+      e.g[0] += -c.Q * c.n_xi - c.friction * c.n_eta;
+      e.g[1] += -c.Q * c.n_eta + c.friction * c.n_xi;
+    };
+    for (int k = 0; k < inner_count_; ++k) {
+      const Contact<T>& c = e.inner[k];
+      add(c);
+      // Force on the inner ring: +Q n (reaction of -Q n on the ball) minus the friction on the ball.
+      e.ring[k][0] = c.Q * c.n_xi + c.friction * c.n_eta;
+      e.ring[k][1] = c.Q * c.n_eta - c.friction * c.n_xi;
+    }
+    add(e.outer);
   }
 
-  bool solve_ball(BallState& s, const std::array<GrooveCentre, max_inner_centres>& ci, const GrooveCentre& co) {
-    if (!s.initialised) {
-      // Start on the line of centres, the interference shared in the ratio of the compliances.
-      const double dx = ci[0].xi - co.xi, de = ci[0].eta - co.eta;
-      const double L = std::hypot(dx, de);
-      const double interference = L - ci[0].free_distance - co.free_distance;
-      double d_o = 0.0;
-      if (interference > 0.0) {
-        const double wi = std::pow(ci[0].stiffness, -2.0 / 3.0), wo = std::pow(co.stiffness, -2.0 / 3.0);
-        d_o = interference * wo / (wi + wo);
-      }
-      s.c_xi = co.xi + (co.free_distance + d_o) * dx / L;
-      s.c_eta = co.eta + (co.free_distance + d_o) * de / L;
-      s.initialised = true;
+  [[nodiscard]] static double norm2(const numerics::Dual<2>* g) {
+    return std::sqrt(g[0].value() * g[0].value() + g[1].value() * g[1].value());
+  }
+
+  /// Sum of the force magnitudes acting on the ball (the scale of its round-off).
+  [[nodiscard]] double ball_force_sum(const BallEvaluation<numerics::Dual<2>>& e) const {
+    double sum = std::abs(e.outer.Q.value()) + std::abs(e.centrifugal.value());
+    for (int k = 0; k < inner_count_; ++k) sum += std::abs(e.inner[k].Q.value());
+    return sum;
+  }
+
+  void start_on_line_of_centres(BallState& s) const {
+    // Absolute positions (this start needs no more than micrometre accuracy).
+    const double Co_eta = outer_.eta + outer_expansion_;
+    const double dx = inner_[0].xi + s.C_xi[0] - outer_.xi, de = inner_[0].eta + s.C_eta[0] - Co_eta;
+    const double L = std::hypot(dx, de);
+    const double interference = L - inner_[0].free_distance - outer_.free_distance;
+    s.initialised = true;
+    if (!(interference > 0.0) && spinning_) {
+      seat_on_outer_raceway(s);
+      return;
     }
-    const double tol = 1e-13 * force_scale_;
-    double g[2], J[2][2];
-    double norm = ball_residual(s, ci, co, s.c_xi, s.c_eta, g, J);
+    double d_o = 0.0;
+    if (interference > 0.0) {
+      const double wi = std::pow(inner_[0].stiffness, -2.0 / 3.0), wo = std::pow(outer_.stiffness, -2.0 / 3.0);
+      d_o = interference * wo / (wi + wo);
+    }
+    s.c_xi = outer_.xi + (outer_.free_distance + d_o) * dx / L;
+    s.c_eta = Co_eta + (outer_.free_distance + d_o) * de / L - Rc_;
+  }
+
+  /// A ball that cannot touch the inner ring, at speed: it rests in the outer groove along its centrifugal force
+  /// (its friction is 0 without a second contact), Q_o = F_c at the groove bottom. A few fixed-point passes, since
+  /// F_c depends on the position through the cage speed.
+  void seat_on_outer_raceway(BallState& s) const {
+    s.c_xi = outer_.xi;
+    s.c_eta = outer_.eta + outer_expansion_ + outer_.free_distance - Rc_;
+    for (int pass = 0; pass < 4; ++pass) {
+      evaluate(s.c_xi, s.c_eta, s.C_xi, s.C_eta, 1.0, s.eval);
+      const double Fc = s.eval.centrifugal;
+      if (!(Fc > 0.0) || !std::isfinite(Fc)) return;
+      const double K = table_stiffness(*outer_.stiffness_table, 1.0);
+      const double approach = std::min(std::pow(Fc / K, 2.0 / 3.0), 0.05 * g_.element_diameter_m);
+      s.c_eta = outer_.eta + outer_expansion_ + outer_.free_distance + approach - Rc_;
+    }
+  }
+
+  /// Damped Newton on the ball centre with the exact 2x2 Jacobian. True when the net force is at its tolerance
+  /// (1e-13 of the load scale or of the ball's own forces) or at the round-off floor of the ball's forces.
+  bool newton_ball(BallState& s, double speed_terms, int max_iterations) const {
+    using D2 = numerics::Dual<2>;
+    D2 C_xi[max_inner_centres], C_eta[max_inner_centres];
+    for (int k = 0; k < inner_count_; ++k) {
+      C_xi[k] = numerics::constant<2>(s.C_xi[k]);
+      C_eta[k] = numerics::constant<2>(s.C_eta[k]);
+    }
+    BallEvaluation<D2> e, trial;
+    const auto at = [&](double x, double y, BallEvaluation<D2>& out) {
+      evaluate(numerics::variable<2>(x, 0), numerics::variable<2>(y, 1), C_xi, C_eta, speed_terms, out);
+    };
+    at(s.c_xi, s.c_eta, e);
+    // A bound on the work of one solve, so that no input can make it run for minutes: ~10^7 ball evaluations
+    // (a few seconds); the common case uses ~10^3-10^4.
+    if ((evaluations_ += 1) > evaluation_budget) return false;
+    double norm = norm2(e.g);
     const double max_step = 0.05 * g_.element_diameter_m;
-    for (int it = 0; it < 100 && norm > tol; ++it) {
-      double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-      if (!(std::abs(det) > 0.0)) {
-        // No contact at all: a free ball (no speed) carries nothing; a spinning one is pushed onto the outer groove.
-        if (s.centrifugal <= 0.0 && s.outer.Q == 0.0) return true;
-        const double reg = std::max(1.0, std::abs(s.centrifugal)) / (1e-3 * g_.element_diameter_m);
-        J[0][0] -= reg;
-        J[1][1] -= reg;
-        det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    for (int it = 0; it <= max_iterations; ++it) {
+      const double forces = ball_force_sum(e);
+      if (norm <= 1e-13 * std::max(force_scale_, forces)) return true;
+      if (it == max_iterations) break;
+      Eigen::Matrix2d J;
+      J << e.g[0].derivatives().transpose(), e.g[1].derivatives().transpose();
+      const Eigen::Vector2d r(e.g[0].value(), e.g[1].value());
+      Eigen::Vector2d step;
+      const double det = J.determinant();
+      if (std::abs(det) > 1e-12 * J.squaredNorm()) {
+        step = -J.partialPivLu().solve(r);
+      } else {
+        // No contact that resists the net force: move along it by the approach that force would give a contact.
+        step = r / norm * (2.0 * std::pow(norm / outer_.stiffness, 2.0 / 3.0));
       }
-      double dx = -(J[1][1] * g[0] - J[0][1] * g[1]) / det;
-      double de = -(-J[1][0] * g[0] + J[0][0] * g[1]) / det;
-      const double len = std::hypot(dx, de);
-      if (len > max_step) {
-        dx *= max_step / len;
-        de *= max_step / len;
-      }
+      const double len = step.norm();
+      if (len > max_step) step *= max_step / len;
+      // Line search on the ball's potential energy with the speed forces frozen at the current point,
+      // E(c) = sum 2/5 K delta^(5/2) - F_ext.c (convex: the normal forces are its gradient, g = -grad E), where a
+      // Newton step is a descent direction; otherwise on |g|. |g| alone stalls in the narrow valleys of lightly
+      // loaded balls (tangential stiffness Q/rho against a centrifugal force).
+      const double slope = -r.dot(step); // grad E . step
+      const auto elastic_energy = [&](const BallEvaluation<D2>& ev) {
+        double E = 0.0;
+        for (int k = 0; k < inner_count_; ++k)
+          if (ev.inner[k].Q.value() > 0.0) E += 0.4 * ev.inner[k].Q.value() * ev.inner[k].delta.value();
+        if (ev.outer.Q.value() > 0.0) E += 0.4 * ev.outer.Q.value() * ev.outer.delta.value();
+        return E;
+      };
+      // External (speed) force at the current point: g + sum Q n.
+      Eigen::Vector2d external = r;
+      for (int k = 0; k < inner_count_; ++k)
+        external += e.inner[k].Q.value() * Eigen::Vector2d(e.inner[k].n_xi.value(), e.inner[k].n_eta.value());
+      external += e.outer.Q.value() * Eigen::Vector2d(e.outer.n_xi.value(), e.outer.n_eta.value());
+      const double E0 = elastic_energy(e);
       double t = 1.0;
       bool accepted = false;
-      double g2[2], J2[2][2];
-      for (int ls = 0; ls < 40; ++ls) {
-        const double n2 = ball_residual(s, ci, co, s.c_xi + t * dx, s.c_eta + t * de, g2, J2);
-        if (n2 < norm || n2 <= tol) {
-          s.c_xi += t * dx;
-          s.c_eta += t * de;
+      for (int ls = 0; ls < 30; ++ls) {
+        const double x = s.c_xi + t * step[0], y = s.c_eta + t * step[1];
+        at(x, y, trial);
+        ++evaluations_;
+        const double n2 = norm2(trial.g);
+        const bool energy_decrease =
+            slope < 0.0 && std::isfinite(n2) && elastic_energy(trial) - external.dot(t * step) <= E0 + 1e-4 * t * slope;
+        if (n2 < (1.0 - 1e-4 * t) * norm || energy_decrease ||
+            n2 <= 1e-13 * std::max(force_scale_, ball_force_sum(trial))) {
+          s.c_xi += t * step[0];
+          s.c_eta += t * step[1];
+          e = trial;
           norm = n2;
-          g[0] = g2[0];
-          g[1] = g2[1];
-          std::copy(&J2[0][0], &J2[0][0] + 4, &J[0][0]);
           accepted = true;
           break;
         }
         t *= 0.5;
       }
-      if (!accepted) {
-        ball_residual(s, ci, co, s.c_xi, s.c_eta, g, J); // restore state of the current point
-        std::copy(&J[0][0], &J[0][0] + 4, &s.J[0][0]);
-        return norm <= 1e-9 * force_scale_;
-      }
+      // No decrease along a Newton step: the residual is at the round-off of the ball's forces.
+      if (!accepted) return norm <= 1e-12 * std::max(force_scale_, forces);
     }
-    std::copy(&J[0][0], &J[0][0] + 4, &s.J[0][0]);
-    return norm <= 1e-9 * force_scale_ || norm <= tol;
+    return false;
+  }
+
+  /// The ball's equilibrium for the inner groove centres in s. Newton from the last solution; if that fails, from the
+  /// line of centres following the speed terms from 0 (the static contact problem, a convex potential) to 1.
+  bool solve_ball(BallState& s) const {
+    if (!s.initialised || !std::isfinite(s.c_xi) || !std::isfinite(s.c_eta)) start_on_line_of_centres(s);
+    bool ok = newton_ball(s, 1.0, 60);
+    if (!ok) {
+      s.initialised = false;
+      start_on_line_of_centres(s);
+      const bool speed = spinning_;
+      const int steps = speed ? 4 : 0;
+      for (int i = 0; i <= steps; ++i) ok = newton_ball(s, steps == 0 ? 1.0 : static_cast<double>(i) / steps, 40);
+    }
+    if (ok) evaluate(s.c_xi, s.c_eta, s.C_xi, s.C_eta, 1.0, s.eval);
+    return ok;
   }
 
   const BearingGeometry& g_;
@@ -392,14 +543,20 @@ private:
   std::vector<double> inner_table_, outer_table_;
   int inner_count_ = 1;
   std::vector<Row> rows_;
-  std::vector<double> psi_;
+  std::vector<double> psi_, cos_psi_, sin_psi_;
   std::vector<int> row_of_;
   std::vector<BallState> state_;
-  double mass_ = 0.0, inertia_ = 0.0;
+  double Rc_ = 0.0, mass_ = 0.0, inertia_ = 0.0, lambda_o_ = 2.0;
+  double wi_ = 0.0, wo_ = 0.0;
   double inner_expansion_ = 0.0, outer_expansion_ = 0.0;
   double preload_offset_ = 0.0;
   double force_scale_ = 1.0;
   bool spinning_ = false;
+  mutable long evaluations_ = 0;
+
+public:
+  static constexpr long evaluation_budget = 4'000'000;
+  [[nodiscard]] bool budget_exhausted() const { return evaluations_ > evaluation_budget; }
 };
 
 /// Series approach of one inner and one outer contact under the same load Q.
@@ -423,74 +580,15 @@ double preload_offset_estimate(const BallBearingModel& m, const BearingGeometry&
          std::sin(a);
 }
 
-struct SolveOutcome {
-  numerics::NewtonReport report;
-  Eigen::VectorXd x;
-  double scale = 1.0;
-};
-
-SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g, const double applied[5],
-                               double spring_force, const QuasiStaticOptions& o, Eigen::VectorXd x0) {
-  const int n = model.unknowns();
-  const double Rc = 0.5 * g.pitch_diameter_m;
-  double scale = std::max({std::abs(applied[0]), std::hypot(applied[1], applied[2]),
-                           std::hypot(applied[3], applied[4]) / Rc, std::abs(spring_force), 1.0});
-  if (g.preload.kind == PreloadKind::rigid_force) scale = std::max(scale, g.preload.force_N);
-  model.set_force_scale(scale);
-  numerics::NewtonOptions no;
-  no.max_iterations = o.max_iterations;
-  no.residual_tolerance = Eigen::VectorXd::Constant(n, o.relative_tolerance * scale);
-  no.residual_tolerance[3] = no.residual_tolerance[4] = o.relative_tolerance * scale * Rc;
-  no.fd_step = Eigen::VectorXd::Constant(n, 1e-10);
-  no.fd_step[3] = no.fd_step[4] = 1e-10 / Rc;
-  no.max_step = Eigen::VectorXd::Constant(n, 0.02 * g.element_diameter_m);
-  no.max_step[3] = no.max_step[4] = 0.02 * g.element_diameter_m / Rc;
-  // The condensed Jacobian is formed with every residual; Newton asks for it at the last accepted point.
-  Eigen::VectorXd last_x = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-  Eigen::MatrixXd last_J(n, n);
-  const auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-    double reaction[6];
-    last_x.setConstant(std::numeric_limits<double>::quiet_NaN());
-    if (!model.reaction(x, reaction, &last_J)) return false;
-    last_x = x;
-    for (int k = 0; k < 5; ++k) r[k] = applied[k] + reaction[k];
-    if (n == 6) r[5] = reaction[5] - spring_force;
-    return true;
-  };
-  const auto jacobian = [&](const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
-    if (x != last_x) {
-      double reaction[6];
-      if (!model.reaction(x, reaction, &last_J)) return false;
-      last_x = x;
-    }
-    J = last_J;
-    return true;
-  };
-  numerics::NewtonSolver solver(n);
-  SolveOutcome out;
-  out.x = std::move(x0);
-  const Eigen::VectorXd start = out.x;
-  out.report = solver.solve(residual, out.x, no, jacobian);
-  out.scale = scale;
-  if (!out.report.converged) {
-    std::ostringstream os;
-    os << "ball bearing equilibrium did not converge after " << out.report.iterations
-       << " Newton iterations: last residual " << out.report.residual.transpose() << " (N, N m), "
-       << out.report.residual_norm << " x tolerance; started from " << state_text(start) << ", stopped at "
-       << state_text(out.x);
-    throw SolverError(os.str());
-  }
-  return out;
-}
-
 /// Start point of the ring's unknowns. `close_clearance`: also shift axially by what closes the clearance between the
-/// inner and outer grooves (the second start, for split inner rings at low speed; see solve_ball_bearing).
+/// inner and outer grooves (for split inner rings at low speed; see solve_ball_bearing).
 Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& g, const double applied[5],
                               bool close_clearance) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m.unknowns());
   const double alpha0 = g.free_contact_angle_rad();
   const int Z = g.element_count;
   const double Fr = std::hypot(applied[1], applied[2]);
+  const double M = std::hypot(applied[3], applied[4]);
   const GrooveCentre& ci = m.inner_centre(0);
   const GrooveCentre& co = m.outer_centre();
   if (Fr > 0.0) {
@@ -500,14 +598,16 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
     x[1] = applied[1] / Fr * dr;
     x[2] = applied[2] / Fr * dr;
   }
+  const bool unpreloaded = g.preload.kind == PreloadKind::none;
+  const double a = std::max(alpha0, 15.0 * constants::pi / 180.0);
   // Without preload an axial load must be carried from the first step; a preloaded pair starts centred.
-  if (applied[0] != 0.0 && g.preload.kind == PreloadKind::none) {
-    const double a = std::max(alpha0, 15.0 * constants::pi / 180.0);
+  if (applied[0] != 0.0 && unpreloaded) {
     const double share = g.arrangement == Arrangement::tandem ? 0.5 : 1.0;
     const double Q = share * std::abs(applied[0]) / (Z * std::sin(a));
     double dx = series_approach(ci, co, Q) / std::sin(a);
     if (g.type == BearingType::deep_groove_ball) {
-      dx += 0.5 * g.axial_play_m();
+      // Half the axial play, less what the radial start already closes.
+      dx += 0.5 * g.axial_play_m() * (Fr > 0.0 ? 0.5 : 1.0);
     } else if (close_clearance) {
       // The axial shift that closes the clearance between the (first) inner groove and the outer groove: without
       // it a split inner ring at low speed starts with no ball touching the inner ring (no centrifugal force to
@@ -517,7 +617,129 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
     }
     x[0] = applied[0] / std::abs(applied[0]) * dx;
   }
+  // A moment: the balls at the ends of the tilt plane carry it over the pitch radius (and a pair over its spacing).
+  if (M > 0.0) {
+    const double arm = 0.5 * g.pitch_diameter_m + (g.rows() == 2 ? 0.5 * g.row_spacing_m : 0.0);
+    const double Q = 2.0 * M / (Z * arm * std::sin(a));
+    double reach = series_approach(ci, co, Q) / std::sin(a);
+    if (g.type == BearingType::deep_groove_ball && unpreloaded && applied[0] == 0.0) reach += 0.5 * g.axial_play_m();
+    x[3] = applied[3] / M * reach / (0.5 * g.pitch_diameter_m);
+    x[4] = applied[4] / M * reach / (0.5 * g.pitch_diameter_m);
+  }
   return x;
+}
+
+/// The ring problem of a model: residual applied + reaction (and the pair's spring force), exact Jacobian, held DOFs.
+RingProblem ring_problem(BallBearingModel& model, const BearingGeometry& g, const double applied[5],
+                         double spring_force, const std::array<bool, 5>& held, const QuasiStaticOptions& o,
+                         double scale) {
+  const int n = model.unknowns();
+  const double Rc = 0.5 * g.pitch_diameter_m;
+  RingProblem p;
+  p.max_iterations = o.max_iterations;
+  p.free.assign(n, true);
+  for (int k = 0; k < 5; ++k) p.free[k] = !held[k];
+  p.tolerance = Eigen::VectorXd::Constant(n, o.relative_tolerance * scale);
+  p.tolerance[3] = p.tolerance[4] = o.relative_tolerance * scale * Rc;
+  p.max_step = Eigen::VectorXd::Constant(n, 0.02 * g.element_diameter_m);
+  p.max_step[3] = p.max_step[4] = 0.02 * g.element_diameter_m / Rc;
+  // Homotopy spring: the full load moves the ring by 1e-3 D against it alone (stiffer than a loaded bearing's
+  // first stage needs, soft enough that the next decades hand over to the contacts).
+  const double k0 = scale / (1e-3 * g.element_diameter_m);
+  p.spring = Eigen::VectorXd::Constant(n, k0);
+  p.spring[3] = p.spring[4] = k0 * Rc * Rc;
+  const auto evaluated = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Constant(n, std::nan("")));
+  p.residual = [&model, applied, spring_force, n, evaluated](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    double reaction[6];
+    evaluated->setConstant(std::nan(""));
+    if (!model.reaction(x, reaction)) return false;
+    *evaluated = x;
+    for (int k = 0; k < 5; ++k) r[k] = applied[k] + reaction[k];
+    if (n == 6) r[5] = reaction[5] - spring_force;
+    return true;
+  };
+  p.jacobian = [&model, evaluated](const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
+    if (x != *evaluated) {
+      double reaction[6];
+      if (!model.reaction(x, reaction)) return false;
+      *evaluated = x;
+    }
+    model.jacobian(J);
+    return true;
+  };
+  p.reset_elements = [&model] { model.reset_balls(); };
+  return p;
+}
+
+struct SolveOutcome {
+  RingSolution ring;
+  double scale = 1.0;
+};
+
+/// Equilibrium from the start x0: direct Newton, then the spring homotopy, then (at speed) a speed continuation
+/// from rest. Throws SolverError naming the first failure, the start and where each attempt stopped.
+SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g, const double applied[5],
+                               double spring_force, const std::array<bool, 5>& held, const QuasiStaticOptions& o,
+                               const Eigen::VectorXd& x0, const std::function<Eigen::VectorXd()>& second_start) {
+  const double Rc = 0.5 * g.pitch_diameter_m;
+  double scale = std::max({std::abs(applied[0]), std::hypot(applied[1], applied[2]),
+                           std::hypot(applied[3], applied[4]) / Rc, std::abs(spring_force), 1.0});
+  if (g.preload.kind == PreloadKind::rigid_force) scale = std::max(scale, g.preload.force_N);
+  model.set_force_scale(scale);
+  const RingProblem p = ring_problem(model, g, applied, spring_force, held, o, scale);
+  SolveOutcome out;
+  out.scale = scale;
+  out.ring = solve_ring_direct(p, x0);
+  if (out.ring.converged) return out;
+  const RingSolution first = out.ring;
+  std::string path;
+  if (second_start) {
+    model.reset_balls();
+    out.ring = solve_ring_direct(p, second_start());
+    if (out.ring.converged) return out;
+  }
+  out.ring = solve_ring_homotopy(p, x0);
+  if (out.ring.converged) return out;
+  const RingSolution homotopy = out.ring;
+  bool speed_failed = false;
+  if (model.spinning() && !model.budget_exhausted()) {
+    // From rest (no centrifugal force, gyroscopic moment or expansion) to the operating speed.
+    model.set_speed_scale(0.0);
+    RingSolution at = solve_ring_homotopy(p, x0);
+    double s = 0.0, step = 0.25;
+    while (at.converged && s < 1.0 && !model.budget_exhausted()) {
+      const double next = std::min(1.0, s + step);
+      model.set_speed_scale(next);
+      RingSolution trial = solve_ring_direct(p, at.x);
+      if (!trial.converged) trial = solve_ring_homotopy(p, at.x);
+      if (trial.converged) {
+        at = trial;
+        s = next;
+        step = std::min(0.5, 2.0 * step);
+      } else if (step > 1.0 / 64.0) {
+        model.set_speed_scale(s);
+        step *= 0.5;
+      } else {
+        at = trial;
+        at.converged = false;
+      }
+    }
+    model.set_speed_scale(1.0);
+    if (at.converged && s >= 1.0) {
+      out.ring = at;
+      out.ring.stages += 1000; // marks the path: speed continuation
+      return out;
+    }
+    speed_failed = true;
+  }
+  std::ostringstream os;
+  os << "ball bearing equilibrium did not converge after " << first.iterations << " Newton iterations: last residual "
+     << first.report.residual.transpose() << " (N, N m), " << first.report.residual_norm
+     << " x tolerance; started from " << state_text(x0) << ", stopped at " << state_text(first.x)
+     << "; the spring homotopy stopped at " << state_text(homotopy.x)
+     << (speed_failed ? "; the speed continuation from rest failed too" : "")
+     << (model.budget_exhausted() ? " (stopped at the work bound of the solve)" : "");
+  throw SolverError(os.str());
 }
 
 } // namespace
@@ -528,6 +750,7 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
   double applied[5];
   applied_load_vector(op, applied);
   BallBearingModel model(g, op, o);
+  const std::array<bool, 5> none{};
 
   // A rigid preload given as a force: find the interference that gives that force at rest, then hold it.
   if (g.preload.kind == PreloadKind::rigid_force) {
@@ -541,43 +764,51 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
     const double zero[5] = {0, 0, 0, 0, 0};
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);
     x0[5] = preload_offset_estimate(rest_model, g, g.preload.force_N);
-    const SolveOutcome rest_solution = solve_equilibrium(rest_model, spring, zero, g.preload.force_N, o, x0);
-    model.set_preload_offset(rest_solution.x[5]);
+    const SolveOutcome rest_solution =
+        solve_equilibrium(rest_model, spring, zero, g.preload.force_N, none, o, x0, nullptr);
+    model.set_preload_offset(rest_solution.ring.x[5]);
   } else if (g.preload.kind == PreloadKind::rigid_displacement) {
     model.set_preload_offset(g.preload.displacement_m);
   }
-  const auto solve_from = [&](bool close_clearance) {
-    model.reset_balls();
+  const auto start = [&](bool close_clearance) {
     Eigen::VectorXd x0 = initial_guess(model, g, applied, close_clearance);
-    if (model.unknowns() == 6) { x0[5] = preload_offset_estimate(model, g, g.preload.force_N); }
-    return solve_equilibrium(model, g, applied, g.preload.force_N, o, x0);
+    if (model.unknowns() == 6) x0[5] = preload_offset_estimate(model, g, g.preload.force_N);
+    for (int k = 0; k < 5; ++k)
+      if (op.held[k]) x0[k] = op.held_value[k];
+    return x0;
   };
-  // A second start with the clearance closed when the first fails (split inner rings at low speed); the first
-  // start's failure is the one reported if both fail.
-  const SolveOutcome sol = [&] {
-    try {
-      return solve_from(false);
-    } catch (const SolverError& first) {
-      if (g.type == BearingType::deep_groove_ball || applied[0] == 0.0) throw;
-      try {
-        return solve_from(true);
-      } catch (const SolverError&) { throw first; }
-    }
-  }();
-  const Eigen::VectorXd& x = sol.x;
+  // A second start with the clearance closed (split inner rings at low speed) before the homotopy.
+  std::function<Eigen::VectorXd()> second;
+  if (g.type != BearingType::deep_groove_ball && applied[0] != 0.0) second = [&] { return start(true); };
+  const SolveOutcome sol = solve_equilibrium(model, g, applied, g.preload.force_N, op.held, o, start(false), second);
+  const Eigen::VectorXd& x = sol.ring.x;
   double reaction[6];
-  Eigen::VectorXd xs = x;
-  model.reaction(xs, reaction);
+  model.reaction(x, reaction);
   res.converged = true;
-  res.iterations = sol.report.iterations;
+  res.iterations = sol.ring.iterations;
+  res.solution_path = sol.ring.stages >= 1000 ? "speed continuation" : (sol.ring.stages > 1 ? "homotopy" : "direct");
+  res.held = op.held;
   double worst = 0.0;
   for (int k = 0; k < 5; ++k) {
     res.applied[k] = applied[k];
     res.reaction[k] = reaction[k];
+    if (op.held[k]) {
+      res.constraint_reaction[k] = -(applied[k] + reaction[k]);
+      continue;
+    }
     const double s = k < 3 ? sol.scale : sol.scale * 0.5 * g.pitch_diameter_m;
     worst = std::max(worst, std::abs(applied[k] + reaction[k]) / s);
   }
   res.residual_relative = worst;
+  // Stiffness: K = -d(reaction)/du; a spring preload's offset condensed with its force held.
+  {
+    Eigen::MatrixXd J;
+    model.jacobian(J);
+    Eigen::Matrix<double, 5, 5> K = -J.topLeftCorner(5, 5);
+    if (J.rows() == 6 && std::abs(J(5, 5)) > 0.0) K += J.topRightCorner(5, 1) * J.bottomLeftCorner(1, 5) / J(5, 5);
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) res.stiffness[i][j] = K(i, j);
+  }
   res.axial_displacement_m = x[0];
   res.radial_displacement_y_m = x[1];
   res.radial_displacement_z_m = x[2];
@@ -598,18 +829,19 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
   double max_angle = 0.0;
   for (std::size_t b = 0; b < model.ball_count(); ++b) {
     const BallState& s = model.state(b);
+    const BallKinematics kin = model.kinematics(b);
     ElementReport e;
     e.row = model.row(b);
     e.azimuth_rad = model.azimuth(b);
-    e.centrifugal_force_N = s.centrifugal;
-    e.gyroscopic_moment_Nm = s.kin.gyroscopic_moment_Nm;
-    e.orbital_speed_rad_s = s.kin.cage_speed_rad_s;
-    e.spin_speed_rad_s = std::hypot(s.kin.spin_axial_rad_s, s.kin.spin_radial_rad_s);
+    e.centrifugal_force_N = s.eval.centrifugal;
+    e.gyroscopic_moment_Nm = kin.gyroscopic_moment_Nm;
+    e.orbital_speed_rad_s = kin.cage_speed_rad_s;
+    e.spin_speed_rad_s = std::hypot(kin.spin_axial_rad_s, kin.spin_radial_rad_s);
     e.centre_axial_m = model.row_position(b) + model.row_sign(b) * s.c_xi;
-    e.centre_radius_m = s.c_eta;
-    e.spin_axial_rad_s = model.row_sign(b) * s.kin.spin_axial_rad_s;
-    e.spin_radial_rad_s = s.kin.spin_radial_rad_s;
-    const auto report = [&](const BallContact& c, bool inner, double u, double spin_roll, double spin, double roll,
+    e.centre_radius_m = 0.5 * g.pitch_diameter_m + s.c_eta;
+    e.spin_axial_rad_s = model.row_sign(b) * kin.spin_axial_rad_s;
+    e.spin_radial_rad_s = kin.spin_radial_rad_s;
+    const auto report = [&](const Contact<double>& c, bool inner, double u, double spin_roll, double spin, double roll,
                             double rq) {
       // Contact angle from the normal: measured from the radial plane, positive in the row's contact direction.
       const double angle = std::atan2(inner ? -c.n_xi : c.n_xi, std::abs(c.n_eta));
@@ -623,14 +855,14 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
       r.roll_rad_s = roll;
       return r;
     };
-    const int main_inner = (model.inner_count() == 2 && s.inner[1].Q > s.inner[0].Q) ? 1 : 0;
-    e.inner = report(s.inner[main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
-                     s.kin.spin_inner_rad_s, s.kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
+    const int main_inner = (model.inner_count() == 2 && s.eval.inner[1].Q > s.eval.inner[0].Q) ? 1 : 0;
+    e.inner = report(s.eval.inner[main_inner], true, kin.entrainment_inner_m_s, kin.spin_to_roll_inner,
+                     kin.spin_inner_rad_s, kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
     if (model.inner_count() == 2)
-      e.inner_second = report(s.inner[1 - main_inner], true, s.kin.entrainment_inner_m_s, s.kin.spin_to_roll_inner,
-                              s.kin.spin_inner_rad_s, s.kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
-    e.outer = report(s.outer, false, s.kin.entrainment_outer_m_s, s.kin.spin_to_roll_outer, s.kin.spin_outer_rad_s,
-                     s.kin.roll_outer_rad_s, g.outer_raceway_roughness_m);
+      e.inner_second = report(s.eval.inner[1 - main_inner], true, kin.entrainment_inner_m_s, kin.spin_to_roll_inner,
+                              kin.spin_inner_rad_s, kin.roll_inner_rad_s, g.inner_raceway_roughness_m);
+    e.outer = report(s.eval.outer, false, kin.entrainment_outer_m_s, kin.spin_to_roll_outer, kin.spin_outer_rad_s,
+                     kin.roll_outer_rad_s, g.outer_raceway_roughness_m);
     res.max_inner_load_N = std::max({res.max_inner_load_N, e.inner.load_N, e.inner_second.load_N});
     res.max_outer_load_N = std::max(res.max_outer_load_N, e.outer.load_N);
     res.max_inner_pressure_Pa =
@@ -640,7 +872,7 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
       double d = std::remainder(e.azimuth_rad - op.radial_load_angle_rad, 2.0 * constants::pi);
       max_angle = std::max(max_angle, std::abs(d));
     }
-    if (b == 0) res.cage_speed_rad_s = s.kin.cage_speed_rad_s;
+    if (b == 0) res.cage_speed_rad_s = kin.cage_speed_rad_s;
     res.elements.push_back(std::move(e));
   }
   res.load_zone_half_angle_rad = max_angle;

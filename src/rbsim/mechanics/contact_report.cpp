@@ -79,7 +79,7 @@ ContactReport report_line_contact(const double* q, int n, double ls, double Rx, 
   c.max_pressure_Pa = h.max_pressure_Pa;
   c.half_width_m = h.half_width_m;
   c.half_length_m = 0.5 * loaded * ls;
-  c.approach_m = palmgren_approach(qmax, ls, Ep);
+  c.approach_m = lamina_approach(qmax, n * ls, n, Ep);
   // Film over the loaded length with the mean load per length (film depends weakly on load: W^-0.13).
   FilmInputs in = film_inputs(lub, Ep, Rx, total, u);
   in.length_m = loaded * ls;

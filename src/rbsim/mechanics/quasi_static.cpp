@@ -15,9 +15,11 @@ void applied_load_vector(const OperatingPoint& op, double out[5]) {
   out[0] = op.axial_load_N;
   out[1] = op.radial_load_N * c;
   out[2] = op.radial_load_N * s;
-  // Tilt moment about the axis normal to the radial load direction (it tilts the ring in the load plane).
-  out[3] = -op.tilt_moment_Nm * s;
-  out[4] = op.tilt_moment_Nm * c;
+  // The moment tilts the ring in the plane at azimuth phi: (M_y, M_z) = M (-sin phi, cos phi), the sense in which a
+  // tilt theta in that plane moves a point at axial position X radially by theta X along phi.
+  const double phi = std::isnan(op.tilt_moment_angle_rad) ? op.radial_load_angle_rad : op.tilt_moment_angle_rad;
+  out[3] = -op.tilt_moment_Nm * std::sin(phi);
+  out[4] = op.tilt_moment_Nm * std::cos(phi);
 }
 
 /// An interference fit must not load the contacts beyond the static limit at rest (ISO 76), or the bearing cannot
@@ -56,7 +58,7 @@ QuasiStaticResult solve_quasi_static(const BearingGeometry& g, const Lubricant& 
                                      const QuasiStaticOptions& options) {
   check_assembly(g, options);
   if (g.type == BearingType::angular_contact_ball && g.arrangement == Arrangement::single && !(op.axial_load_N > 0.0) &&
-      (op.radial_load_N != 0.0 || op.tilt_moment_Nm != 0.0))
+      !op.held[0] && (op.radial_load_N != 0.0 || op.tilt_moment_Nm != 0.0))
     throw InputError("operating.axial_load",
                      "a single angular-contact ball bearing needs a positive axial load (along its contact direction) "
                      "to carry radial load or moment");

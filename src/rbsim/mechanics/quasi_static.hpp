@@ -2,6 +2,8 @@
 // Quasi-static load distribution of ball and roller bearings (docs/theory/quasi_static_ball.md,
 // docs/theory/quasi_static_roller.md): inner ring displaced relative to the outer ring until the element forces
 // balance the applied loads.
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,21 @@ struct OperatingPoint {
   double radial_load_N = 0.0;
   double radial_load_angle_rad = 0.0; ///< direction of the radial load, from the first element's azimuth
   double axial_load_N = 0.0;
-  double tilt_moment_Nm = 0.0; ///< about the axis normal to the radial load direction
+  /// Tilting moment; it tilts the ring in the plane at azimuth `tilt_moment_angle_rad` (the moment vector is normal
+  /// to that plane), by default the radial load's plane.
+  double tilt_moment_Nm = 0.0;
+  double tilt_moment_angle_rad = std::numeric_limits<double>::quiet_NaN(); ///< NaN: radial_load_angle_rad
   double lubricant_temperature_K = 313.15;
+  /// Held inner-ring DOFs, in the order of applied_load_vector (axial, radial y, radial z, tilt y, tilt z): a held
+  /// DOF keeps `held_value` (m, rad) relative to the outer ring and its load is the constraint's reaction.
+  std::array<bool, 5> held{};
+  std::array<double, 5> held_value{};
 };
+
+/// Names of the five inner-ring DOFs in the order of applied_load_vector (and of the held/stiffness arrays).
+inline constexpr std::array<const char*, 5> ring_dof_names = {"axial", "radial_y", "radial_z", "tilt_y", "tilt_z"};
+/// Order of the stiffness matrix in result files (that of the ring_displacement keys): indices into ring_dof_names.
+inline constexpr std::array<int, 5> stiffness_file_order = {1, 2, 0, 3, 4};
 
 struct QuasiStaticOptions {
   HertzMethod hertz = HertzMethod::exact;
@@ -33,6 +47,9 @@ struct QuasiStaticOptions {
   /// Static contact pressure above which an interference fit is refused (ISO 76: 4.2 GPa balls, 4.0 GPa rollers).
   double assembly_pressure_limit_ball_Pa = 4.2e9;
   double assembly_pressure_limit_roller_Pa = 4.0e9;
+  /// Largest traction coefficient with which a ball's contacts resist its gyroscopic moment (f <= mu min(Q_i, Q_o));
+  /// above it the ball pivots (Harris & Kotzalas, Advanced Concepts, sec. 2.4). Makes an unloaded ball's friction 0.
+  double gyroscopic_traction_limit = 0.1;
   int max_iterations = 200;
   double relative_tolerance = 1e-10; ///< residual / load scale
 };
@@ -97,6 +114,16 @@ struct QuasiStaticResult {
   /// Reaction forces and moments the elements exert on the inner ring, for the residual check.
   double reaction[5] = {0, 0, 0, 0, 0};
   double applied[5] = {0, 0, 0, 0, 0};
+  /// Held DOFs and the load their constraint applies to the inner ring (N, N m; 0 where free):
+  /// applied + constraint + reaction = 0 on every DOF.
+  std::array<bool, 5> held{};
+  double constraint_reaction[5] = {0, 0, 0, 0, 0};
+  /// Bearing stiffness at the solved state, K_ij = dF_i/du_j with F the load on the inner ring that holds its
+  /// displacement u relative to the outer ring (order ring_dof_names; N/m, N/rad, N m/m, N m/rad). Rollers carry no
+  /// axial load: their axial row and column are 0. A spring-preloaded pair's offset is condensed (its force held).
+  double stiffness[5][5] = {};
+  /// How the solution was found: "direct", "homotopy" or "speed continuation" (and the stages it took).
+  std::string solution_path = "direct";
   std::vector<ElementReport> elements;
   std::vector<std::string> warnings;
 };

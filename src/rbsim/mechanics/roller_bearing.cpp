@@ -10,6 +10,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/newton.hpp"
 #include "rbsim/mechanics/contact_report.hpp"
+#include "rbsim/mechanics/ring_equilibrium.hpp"
 #include "rbsim/mechanics/ring_expansion.hpp"
 
 namespace rbsim {
@@ -23,7 +24,8 @@ public:
     n_ = g.slices;
     slice_length_ = g.element_length_m / n_;
     const double Ep = reduced_modulus(g.ring_material, g.element_material);
-    slice_stiffness_ = palmgren_stiffness_SI(slice_length_, Ep);
+    // ISO/TS 16281: each of the n laminae has 1/n of the whole roller's line-contact stiffness.
+    slice_stiffness_ = lamina_stiffness_SI(g.element_length_m, n_, Ep);
     for (int k = 0; k < n_; ++k) {
       const double x = -0.5 * g.element_length_m + (k + 0.5) * slice_length_;
       slice_x_.push_back(x);
@@ -51,6 +53,8 @@ public:
   }
 
   void set_force_scale(double s) { force_scale_ = s; }
+  /// Forget the rollers' last radial positions (a new start of the ring's equilibrium).
+  void reset_rollers() { std::fill(v_.begin(), v_.end(), 0.0); }
   [[nodiscard]] double slice_stiffness() const { return slice_stiffness_; }
   [[nodiscard]] double slice_length() const { return slice_length_; }
   [[nodiscard]] int slices() const { return n_; }
@@ -186,42 +190,59 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
                                        const QuasiStaticOptions& o) {
   if (op.axial_load_N != 0.0)
     throw InputError("operating.axial_load", "a " + to_string(g.type) + " bearing carries no axial load");
+  if (op.held[0])
+    throw InputError("operating.axial_displacement",
+                     "a " + to_string(g.type) + " bearing has no axial stiffness: its axial position cannot be held");
   double applied5[5];
   applied_load_vector(op, applied5);
   const double applied[4] = {applied5[1], applied5[2], applied5[3], applied5[4]};
   RollerBearingModel model(g, op, o);
   const double L = g.element_length_m;
   const double Fr = std::hypot(applied[0], applied[1]);
-  const double scale = std::max({Fr, std::hypot(applied[2], applied[3]) / L, 1.0});
+  const double M = std::hypot(applied[2], applied[3]);
+  const double scale = std::max({Fr, M / L, 1.0});
   model.set_force_scale(scale);
 
   Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
+  const double whole_roller = model.slice_stiffness() * g.slices;
   if (Fr > 0.0) {
     const double Q = 4.08 * Fr / g.element_count;
-    const double dr = std::max(0.0, 0.5 * g.radial_clearance_m) +
-                      2.0 * std::pow(Q / (model.slice_stiffness() * g.slices), 1.0 / palmgren_exponent);
+    const double dr =
+        std::max(0.0, 0.5 * g.radial_clearance_m) + 2.0 * std::pow(Q / whole_roller, 1.0 / palmgren_exponent);
     x[0] = applied[0] / Fr * dr;
     x[1] = applied[1] / Fr * dr;
   }
-  numerics::NewtonOptions no;
-  no.max_iterations = o.max_iterations;
-  no.residual_tolerance = Eigen::VectorXd::Constant(4, o.relative_tolerance * scale);
-  no.residual_tolerance[2] = no.residual_tolerance[3] = o.relative_tolerance * scale * L;
-  no.fd_step = Eigen::VectorXd::Constant(4, 1e-11);
-  no.fd_step[2] = no.fd_step[3] = 1e-11 / L;
-  no.max_step = Eigen::VectorXd::Constant(4, 0.01 * g.element_diameter_m);
-  no.max_step[2] = no.max_step[3] = 0.01 * g.element_diameter_m / L;
+  if (M > 0.0) {
+    // The rollers at the ends of the tilt plane carry the moment as a couple over half their length.
+    const double Q = 8.0 * M / (g.element_count * L);
+    const double reach =
+        std::max(0.0, 0.5 * g.radial_clearance_m) + 2.0 * std::pow(Q / whole_roller, 1.0 / palmgren_exponent);
+    x[2] = applied[2] / M * reach / (0.25 * L);
+    x[3] = applied[3] / M * reach / (0.25 * L);
+  }
+  for (int k = 0; k < 4; ++k)
+    if (op.held[k + 1]) x[k] = op.held_value[k + 1];
+  RingProblem p;
+  p.max_iterations = o.max_iterations;
+  p.free = {!op.held[1], !op.held[2], !op.held[3], !op.held[4]};
+  p.tolerance = Eigen::VectorXd::Constant(4, o.relative_tolerance * scale);
+  p.tolerance[2] = p.tolerance[3] = o.relative_tolerance * scale * L;
+  p.max_step = Eigen::VectorXd::Constant(4, 0.01 * g.element_diameter_m);
+  p.max_step[2] = p.max_step[3] = 0.01 * g.element_diameter_m / L;
+  const double k0 = scale / (1e-3 * g.element_diameter_m);
+  p.spring = Eigen::VectorXd::Constant(4, k0);
+  p.spring[2] = p.spring[3] = k0 * L * L;
   // The Jacobian is formed with every residual; Newton asks for it at the last accepted point, so it is reused.
   Eigen::VectorXd last_x = Eigen::VectorXd::Constant(4, std::numeric_limits<double>::quiet_NaN());
   Eigen::MatrixXd last_J(4, 4);
-  const auto residual = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& r) {
+  p.residual = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& r) {
     double reaction[4];
     model.reaction(xv, reaction, &last_J);
     last_x = xv;
     for (int k = 0; k < 4; ++k) r[k] = applied[k] + reaction[k];
     return true;
   };
-  const auto jacobian = [&](const Eigen::VectorXd& xv, Eigen::MatrixXd& J) {
+  p.jacobian = [&](const Eigen::VectorXd& xv, Eigen::MatrixXd& J) {
     if (xv != last_x) {
       double reaction[4];
       model.reaction(xv, reaction, &last_J);
@@ -230,29 +251,50 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
     J = last_J;
     return true;
   };
+  p.reset_elements = [&] { model.reset_rollers(); };
   const Eigen::VectorXd start = x;
-  numerics::NewtonSolver solver(4);
-  const numerics::NewtonReport report = solver.solve(residual, x, no, jacobian);
-  if (!report.converged) {
-    std::ostringstream os;
-    os << "roller bearing equilibrium did not converge after " << report.iterations
-       << " Newton iterations: last residual " << report.residual.transpose() << " (N, N m); started from "
-       << state_text(start) << ", stopped at " << state_text(x);
-    throw SolverError(os.str());
+  RingSolution sol = solve_ring_direct(p, x);
+  int stages = 1;
+  if (!sol.converged) {
+    const RingSolution first = sol;
+    sol = solve_ring_homotopy(p, start);
+    stages = sol.stages + 1;
+    if (!sol.converged) {
+      std::ostringstream os;
+      os << "roller bearing equilibrium did not converge after " << first.iterations
+         << " Newton iterations: last residual " << first.report.residual.transpose() << " (N, N m); started from "
+         << state_text(start) << ", stopped at " << state_text(first.x) << "; the spring homotopy stopped at "
+         << state_text(sol.x);
+      throw SolverError(os.str());
+    }
   }
+  x = sol.x;
   double reaction[4];
   model.reaction(x, reaction);
 
   QuasiStaticResult res;
   res.converged = true;
-  res.iterations = report.iterations;
+  res.iterations = sol.iterations;
+  res.solution_path = stages > 1 ? "homotopy" : "direct";
+  res.held = op.held;
   double worst = 0.0;
   for (int k = 0; k < 4; ++k) {
     res.applied[k + 1] = applied[k];
     res.reaction[k + 1] = reaction[k];
+    if (op.held[k + 1]) {
+      res.constraint_reaction[k + 1] = -(applied[k] + reaction[k]);
+      continue;
+    }
     worst = std::max(worst, std::abs(applied[k] + reaction[k]) / (k < 2 ? scale : scale * L));
   }
   res.residual_relative = worst;
+  // Stiffness K = -d(reaction)/du from the condensed Jacobian (exact: the rollers' radial DOFs condensed); no axial.
+  {
+    Eigen::MatrixXd J(4, 4);
+    model.reaction(x, reaction, &J);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) res.stiffness[i + 1][j + 1] = -J(i, j);
+  }
   res.radial_displacement_y_m = x[0];
   res.radial_displacement_z_m = x[1];
   res.radial_displacement_m = std::hypot(x[0], x[1]);

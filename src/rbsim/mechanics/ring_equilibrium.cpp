@@ -1,0 +1,103 @@
+#include "rbsim/mechanics/ring_equilibrium.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace rbsim {
+
+namespace {
+
+/// Newton on the free unknowns with the homotopy spring k (k = 0: the bearing itself).
+RingSolution solve_stage(const RingProblem& p, const Eigen::VectorXd& x0, const Eigen::VectorXd& anchor, double k) {
+  const int n = static_cast<int>(x0.size());
+  std::vector<int> index;
+  for (int i = 0; i < n; ++i)
+    if (p.free[i]) index.push_back(i);
+  const int m = static_cast<int>(index.size());
+  RingSolution out;
+  out.x = x0;
+  Eigen::VectorXd full_r(n);
+  Eigen::MatrixXd full_J(n, n);
+  Eigen::VectorXd x = x0;
+  if (m == 0) {
+    out.converged = p.residual(x, full_r);
+    out.report.converged = out.converged;
+    return out;
+  }
+  const auto expand = [&](const Eigen::VectorXd& z) {
+    for (int a = 0; a < m; ++a) x[index[a]] = z[a];
+  };
+  const auto residual = [&](const Eigen::VectorXd& z, Eigen::VectorXd& r) {
+    expand(z);
+    if (!p.residual(x, full_r)) return false;
+    for (int a = 0; a < m; ++a) r[a] = full_r[index[a]] - k * p.spring[index[a]] * (x[index[a]] - anchor[index[a]]);
+    return true;
+  };
+  const auto jacobian = [&](const Eigen::VectorXd& z, Eigen::MatrixXd& J) {
+    expand(z);
+    if (!p.jacobian(x, full_J)) return false;
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) J(a, b) = full_J(index[a], index[b]);
+    for (int a = 0; a < m; ++a) J(a, a) -= k * p.spring[index[a]];
+    return true;
+  };
+  numerics::NewtonOptions o;
+  o.max_iterations = p.max_iterations;
+  o.residual_tolerance.resize(m);
+  o.fd_step = Eigen::VectorXd::Constant(m, 1e-10);
+  o.max_step.resize(m);
+  Eigen::VectorXd z(m);
+  for (int a = 0; a < m; ++a) {
+    o.residual_tolerance[a] = p.tolerance[index[a]];
+    o.max_step[a] = p.max_step[index[a]];
+    z[a] = x0[index[a]];
+  }
+  numerics::NewtonSolver solver(m);
+  out.report = solver.solve(residual, z, o, jacobian);
+  expand(z);
+  out.x = x;
+  out.converged = out.report.converged;
+  out.iterations = out.report.iterations;
+  out.stages = 1;
+  return out;
+}
+
+} // namespace
+
+RingSolution solve_ring_direct(const RingProblem& p, const Eigen::VectorXd& x0) { return solve_stage(p, x0, x0, 0.0); }
+
+RingSolution solve_ring_homotopy(const RingProblem& p, const Eigen::VectorXd& x0) {
+  if (p.reset_elements) p.reset_elements();
+  RingSolution last;
+  last.x = x0;
+  int iterations = 0, stages = 0;
+  // Decades of the spring, then the bearing alone. A stage that fails is retried from the last good state with a
+  // spring between the two (at most a few halvings of the decade's exponent).
+  double log_k = 0.0;
+  double step = 1.0;
+  while (true) {
+    const double k = log_k <= -8.5 ? 0.0 : std::pow(10.0, log_k);
+    RingSolution s = solve_stage(p, last.x, x0, k);
+    iterations += s.report.iterations;
+    ++stages;
+    if (s.converged) {
+      last = s;
+      if (k == 0.0) break;
+      log_k -= step;
+      step = std::min(1.0, 2.0 * step);
+    } else {
+      if (stages == 1 || step < 0.124) {
+        last = s;
+        last.converged = false;
+        break;
+      }
+      log_k += 0.5 * step;
+      step *= 0.5;
+    }
+  }
+  last.iterations = iterations;
+  last.stages = stages;
+  return last;
+}
+
+} // namespace rbsim
