@@ -110,6 +110,10 @@ with tempfile.TemporaryDirectory() as tmp:
         "unknown bearing type": ('type = "deep_groove_ball"', 'type = "deep_groove"', "bearing.type"),
         "missing case name": ('name = "deep_groove_209"\n', '', "case.name"),
         "unknown analysis": ('analyses = ["quasi_static"]', 'analyses = ["quasistatic"]', "case.analyses"),
+        "held tilt with a moment": ('axial_load = "0 N"', 'axial_load = "0 N"\ntilt = "0 mrad"\ntilt_moment = "5 N*m"', "operating.tilt"),
+        "tilt angle without tilt": ('axial_load = "0 N"', 'axial_load = "0 N"\ntilt_angle = "10 deg"', "operating.tilt_angle"),
+        "axial load and held axial position": ('axial_load = "0 N"', 'axial_load = "0 N"\naxial_displacement = "5 um"', "operating.axial_displacement"),
+        "held tilt in the wrong unit": ('axial_load = "0 N"', 'axial_load = "0 N"\ntilt = "0 mm"', "operating.tilt"),
         "temperature without unit": ('temperature = "40 degC"', 'temperature = 40', "lubricant.temperature"),
         "negative radial load": ('radial_load = "8900 N"', 'radial_load = "-8900 N"', "operating.radial_load"),
     }
@@ -170,6 +174,12 @@ with tempfile.TemporaryDirectory() as tmp:
         check(f"bad input '{label}' leaves no output", not out.exists())
         r = run("check", str(case))
         check(f"check of bad input '{label}'", r.returncode == 2 and key in r.stderr, r.stderr)
+
+    # A sweep in which every point fails exits 3 and says so (issue 13).
+    r = run("sweep", str(examples / "deep_groove_209.toml"), "--vary", "operating.radial_load=-2:-1:2 kN",
+            "--out", str(tmp / "sweep_all_failed"))
+    check("all-failed sweep exits 3", r.returncode == 3 and "every point of the sweep failed" in r.stderr,
+          f"{r.returncode} {r.stderr}")
 
     # 4. A single angular-contact bearing with no axial load cannot carry its radial load: input error.
     acbb = (examples / "p2_spindle_pair.toml").read_text()

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "rbsim/app/fem_run.hpp"
 #include "rbsim/core/constants.hpp"
@@ -248,10 +249,11 @@ OperatingPoint read_operating(TableReader& o, bool load_from_shaft) {
   held_component("radial_displacement_z", d::length, 2);
   held_component("tilt_y", d::angle, 3);
   held_component("tilt_z", d::angle, 4);
-  for (const char* k : {"radial_displacement_angle", "tilt_angle"})
-    if (o.has(k) && !o.has(std::string(k).substr(0, std::string(k).size() - 6)))
-      throw InputError(o.key_path(k), "is the direction of " + std::string(k).substr(0, std::string(k).size() - 6) +
-                                          ", which is not given");
+  for (const auto& [angle_key, magnitude_key] :
+       {std::pair{"radial_displacement_angle", "radial_displacement"}, std::pair{"tilt_angle", "tilt"}})
+    if (o.has(angle_key) && !o.has(magnitude_key))
+      throw InputError(o.key_path(angle_key),
+                       std::string("is the direction of ") + magnitude_key + ", which is not given");
   o.finish();
   return op;
 }

@@ -246,26 +246,26 @@ public:
       const Row& row = rows_[row_of_[b]];
       const double cp = cos_psi_[b], sp = sin_psi_[b];
       BallState& s = state_[b];
+      double X[max_inner_centres], Y[max_inner_centres], Zc[max_inner_centres]; // global groove-centre positions
       for (int k = 0; k < inner_count_; ++k) {
-        const double X = row.x_position + row.sign * inner_[k].xi;
-        const double Y = inner_[k].eta * cp, Zc = inner_[k].eta * sp;
-        const double ux = x[0] + x[3] * Zc - x[4] * Y;
-        const double uy = x[1] + x[4] * X;
-        const double uz = x[2] - x[3] * X;
+        X[k] = row.x_position + row.sign * inner_[k].xi;
+        Y[k] = inner_[k].eta * cp;
+        Zc[k] = inner_[k].eta * sp;
+        const double ux = x[0] + x[3] * Zc[k] - x[4] * Y[k];
+        const double uy = x[1] + x[4] * X[k];
+        const double uz = x[2] - x[3] * X[k];
         s.C_xi[k] = row.sign * ux + (rows_.size() == 2 ? 0.5 * pre : 0.0);
         s.C_eta[k] = uy * cp + uz * sp + inner_expansion_;
       }
       if (!solve_ball(s)) return false;
       for (int k = 0; k < inner_count_; ++k) {
-        const double X = row.x_position + row.sign * inner_[k].xi;
-        const double Y = inner_[k].eta * cp, Zc = inner_[k].eta * sp;
         const double f_xi = s.eval.ring[k][0], f_eta = s.eval.ring[k][1];
         const double Fx = row.sign * f_xi, Fy = f_eta * cp, Fz = f_eta * sp;
         out[0] += Fx;
         out[1] += Fy;
         out[2] += Fz;
-        out[3] += Zc * Fx - X * Fz;
-        out[4] += X * Fy - Y * Fx;
+        out[3] += Zc[k] * Fx - X[k] * Fz;
+        out[4] += X[k] * Fy - Y[k] * Fx;
         if (row_of_[b] == 1) out[5] += -f_xi;
       }
     }
@@ -674,6 +674,7 @@ RingProblem ring_problem(BallBearingModel& model, const BearingGeometry& g, cons
 struct SolveOutcome {
   RingSolution ring;
   double scale = 1.0;
+  const char* path = "direct"; ///< which attempt converged (QuasiStaticResult::solution_path)
 };
 
 /// Equilibrium from the start x0: direct Newton, then the spring homotopy, then (at speed) a speed continuation
@@ -692,13 +693,13 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
   out.ring = solve_ring_direct(p, x0);
   if (out.ring.converged) return out;
   const RingSolution first = out.ring;
-  std::string path;
   if (second_start) {
     model.reset_balls();
     out.ring = solve_ring_direct(p, second_start());
     if (out.ring.converged) return out;
   }
   out.ring = solve_ring_homotopy(p, x0);
+  out.path = "homotopy";
   if (out.ring.converged) return out;
   const RingSolution homotopy = out.ring;
   bool speed_failed = false;
@@ -727,7 +728,7 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
     model.set_speed_scale(1.0);
     if (at.converged && s >= 1.0) {
       out.ring = at;
-      out.ring.stages += 1000; // marks the path: speed continuation
+      out.path = "speed continuation";
       return out;
     }
     speed_failed = true;
@@ -786,7 +787,7 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
   model.reaction(x, reaction);
   res.converged = true;
   res.iterations = sol.ring.iterations;
-  res.solution_path = sol.ring.stages >= 1000 ? "speed continuation" : (sol.ring.stages > 1 ? "homotopy" : "direct");
+  res.solution_path = sol.path;
   res.held = op.held;
   double worst = 0.0;
   for (int k = 0; k < 5; ++k) {
