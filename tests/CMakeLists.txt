@@ -32,16 +32,18 @@ add_executable(fem_crosscheck fem/fem_crosscheck.cpp)
 target_link_libraries(fem_crosscheck PRIVATE rbsim nlohmann_json::nlohmann_json rbsim_warnings)
 add_test(NAME verification.fem_against_calculix
          COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fem/calculix_crosscheck.py $<TARGET_FILE:fem_crosscheck>)
-# Operating maps of the quasi-static solvers: the target of zero failures is a known deviation (WILL_FAIL) for the
-# angular-contact pairs; the second test bounds today's failures so that they cannot grow unnoticed.
+# Operating maps of the quasi-static solvers: the grid (zero failures, issue 13) and seeded random points between its
+# lines, whose zero-failure target is a known deviation (WILL_FAIL) bounded by the second random-map test.
 add_executable(robustness_tests robustness/test_quasi_static_map.cpp)
 target_link_libraries(robustness_tests PRIVATE rbsim GTest::gtest_main rbsim_warnings)
 target_compile_definitions(robustness_tests PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_test(NAME robustness.quasi_static_map_failures_bounded
-         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.FailuresBoundedAndOnlyInPairs)
-add_test(NAME robustness.known_deviation.quasi_static_map_zero_failures
+add_test(NAME robustness.quasi_static_map_zero_failures
          COMMAND robustness_tests --gtest_filter=QuasiStaticMap.ZeroFailuresOverEveryOperatingMap)
-set_tests_properties(robustness.known_deviation.quasi_static_map_zero_failures PROPERTIES WILL_FAIL TRUE)
+add_test(NAME robustness.quasi_static_random_points_failures_bounded
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.RandomPointFailuresBounded)
+add_test(NAME robustness.known_deviation.quasi_static_random_points_zero_failures
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.ZeroFailuresAtRandomOperatingPoints)
+set_tests_properties(robustness.known_deviation.quasi_static_random_points_zero_failures PROPERTIES WILL_FAIL TRUE)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
             validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp)

@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,8 @@ struct MapCase {
   Case c;
   bool axial = true;        ///< carries axial load
   bool needs_axial = false; ///< single angular-contact row or tandem pair: radial load and moment need axial load
+  /// Sign of the axial loads: a spring-preloaded pair carries more than its spring force one way only.
+  double axial_direction = 1.0;
 };
 
 /// Relative equilibrium residual on the free DOFs from the reported arrays (load scale: the largest applied load,
@@ -44,12 +49,13 @@ double residual_of(const QuasiStaticResult& q, const Case& c) {
 }
 
 /// The radial (or, axial = true, axial) load that gives `pressure` at rest: p0 ~ Q^(1/3) (points), ~ q^(1/2) (lines).
-double load_for_pressure(Case c, bool axial, double pressure) {
+double load_for_pressure(Case c, bool axial, double pressure, double axial_direction = 1.0) {
   c.operating.inner_speed_rad_s = c.operating.outer_speed_rad_s = 0.0;
   c.operating.tilt_moment_Nm = 0.0;
   const double F = 1000.0;
   c.operating.radial_load_N = axial ? 0.0 : F;
-  c.operating.axial_load_N = axial ? F : (c.bearing.type == BearingType::angular_contact_ball ? 0.1 * F : 0.0);
+  c.operating.axial_load_N =
+      axial ? axial_direction * F : (c.bearing.type == BearingType::angular_contact_ball ? 0.1 * F : 0.0);
   if (!axial && c.bearing.type == BearingType::angular_contact_ball && c.bearing.rows() == 1)
     c.operating.axial_load_N = F;
   const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
@@ -109,18 +115,48 @@ struct MapStatistics {
   int solves = 0, failures = 0, above_tolerance = 0;
   std::vector<int> iterations;
   double seconds = 0.0;
-  std::string first_failure;
+  std::vector<std::string> what; ///< every failed point, with what failed
 };
+
+/// Solves one operating point and records its iterations, time and any failure (an exception or a residual, from
+/// the reported arrays, above 1e-9 of the load).
+void solve_point(const Case& c, MapStatistics& st, const std::string& where) {
+  ++st.solves;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+    st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.iterations.push_back(q.iterations);
+    if (!(residual_of(q, c) < 1e-9)) {
+      ++st.above_tolerance;
+      st.what.push_back(where + ": residual " + std::to_string(residual_of(q, c)));
+    }
+  } catch (const std::exception& e) {
+    st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++st.failures;
+    st.what.push_back(where + ": " + e.what());
+  }
+}
+
+/// Load levels of a family: the radial and axial loads that give the pressure limit at rest, the d_m n speed limit.
+struct MapLimits {
+  double Fr_max = 0.0, Fa_max = 0.0, n_limit = 0.0;
+};
+
+MapLimits limits_of(const MapCase& m) {
+  const bool ball = is_ball(m.c.bearing.type);
+  const double limit = ball ? 4.2e9 : 4.0e9;
+  MapLimits l;
+  l.Fr_max = load_for_pressure(m.c, false, limit);
+  l.Fa_max = m.axial ? load_for_pressure(m.c, true, limit, m.axial_direction) : 0.0;
+  l.n_limit = 3e6 / (m.c.bearing.pitch_diameter_m * 1e3) * constants::rpm_to_rad_per_s; // d_m n = 3e6 mm/min
+  return l;
+}
 
 MapStatistics run_map(MapCase& m) {
   MapStatistics st;
   Case& c = m.c;
-  const bool ball = is_ball(c.bearing.type);
-  const double limit = ball ? 4.2e9 : 4.0e9;
-  const double Fr_max = load_for_pressure(c, false, limit);
-  const double Fa_max = m.axial ? load_for_pressure(c, true, limit) : 0.0;
-  const double dm_mm = c.bearing.pitch_diameter_m * 1e3;
-  const double n_limit = 3e6 / dm_mm * constants::rpm_to_rad_per_s; // d_m n = 3e6 mm/min
+  const auto [Fr_max, Fa_max, n_limit] = limits_of(m);
   const double fractions[] = {0.0, 0.003, 0.05, 0.3, 1.0};
   const double speeds[] = {0.0, 0.05, 0.15, 0.3, 0.7, 1.0};
   // Rollers have no axial axis in the map: more moment levels instead.
@@ -139,26 +175,86 @@ MapStatistics run_map(MapCase& m) {
             // The moment that the radial load limit gives over a quarter of the pitch diameter.
             c.operating.tilt_moment_Nm = fm * Fr_max * 0.25 * c.bearing.pitch_diameter_m;
             c.operating.tilt_moment_angle_rad = 0.7; // not the load plane
-            ++st.solves;
-            const auto t0 = std::chrono::steady_clock::now();
-            try {
-              const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
-              const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-              st.seconds += dt;
-              st.iterations.push_back(q.iterations);
-              if (!(residual_of(q, c) < 1e-9)) {
-                ++st.above_tolerance;
-                if (st.first_failure.empty()) st.first_failure = "residual " + std::to_string(residual_of(q, c));
-              }
-            } catch (const std::exception& e) {
-              st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-              ++st.failures;
-              if (st.first_failure.empty())
-                st.first_failure = std::string(ring == 0 ? "inner" : "outer") + " ring at " + std::to_string(s) +
-                                   " of the speed limit, Fr " + std::to_string(fr) + ", Fa " + std::to_string(fa) +
-                                   ", M " + std::to_string(fm) + ": " + e.what();
-            }
+            solve_point(c, st,
+                        std::string(ring == 0 ? "inner" : "outer") + " ring at " + std::to_string(s) +
+                            " of the speed limit, Fr " + std::to_string(fr) + ", Fa " + std::to_string(fa) + ", M " +
+                            std::to_string(fm));
           }
+  return st;
+}
+
+/// Families beyond the grid's: other contact angles, a large clearance, other pair arrangements with a spring.
+std::vector<MapCase> random_map_cases() {
+  std::vector<MapCase> out = map_cases();
+  const auto base = [&](const std::string& label) -> Case {
+    for (const MapCase& m : out)
+      if (m.label == label) return m.c;
+    throw std::logic_error("no map family " + label);
+  };
+  Case ac15 = base("angular contact, single row");
+  ac15.bearing.contact_angle_rad = 15.0 * constants::pi / 180.0;
+  out.push_back({"angular contact 15 deg, single row", ac15, true, true});
+  Case ac40 = base("angular contact, single row");
+  ac40.bearing.contact_angle_rad = 40.0 * constants::pi / 180.0;
+  out.push_back({"angular contact 40 deg, single row", ac40, true, true});
+  Case dg50 = base("deep groove, 15 um clearance");
+  dg50.bearing.radial_clearance_m = 50e-6;
+  out.push_back({"deep groove, 50 um clearance", dg50, true, false});
+  Case xs = base("angular contact X pair, rigid preload");
+  xs.bearing.preload.kind = PreloadKind::spring_force;
+  out.push_back({"angular contact X pair, spring preload", xs, true, false, -1.0});
+  Case od = base("angular contact O pair, rigid preload");
+  od.bearing.preload = Preload{};
+  od.bearing.preload.kind = PreloadKind::rigid_displacement;
+  od.bearing.preload.displacement_m = 10e-6;
+  out.push_back({"angular contact O pair, 10 um interference", od, true, false});
+  return out;
+}
+
+/// Seeded random points over a family's whole range: either ring or both (co- or counter-rotating) up to the speed
+/// limit, loads biased towards the small ones (cubed uniform numbers) up to the pressure limit, each zero one time in
+/// five, any radial-load and moment direction.
+MapStatistics run_random_map(MapCase& m, unsigned seed, int points) {
+  MapStatistics st;
+  Case& c = m.c;
+  const auto [Fr_max, Fa_max, n_limit] = limits_of(m);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto level = [&](double top) { return u(rng) < 0.2 ? 0.0 : top * std::pow(u(rng), 3.0); };
+  for (int i = 0; i < points; ++i) {
+    // Speeds: the d_m n limit applies to the rings' relative speed.
+    const double which = u(rng);
+    double wi = which < 0.67 ? u(rng) * n_limit : 0.0;
+    double wo = which > 0.33 ? (u(rng) < 0.5 ? -1.0 : 1.0) * u(rng) * n_limit : 0.0;
+    if (std::abs(wi - wo) > n_limit) {
+      const double shrink = n_limit / std::abs(wi - wo);
+      wi *= shrink;
+      wo *= shrink;
+    }
+    const double fr = level(1.0), fm = level(0.3);
+    double fa = m.axial ? level(1.0) : 0.0;
+    if (m.needs_axial) {
+      // A single row (or a tandem pair) carries a radial load and a moment only with the axial load that keeps its
+      // balls on the contact side of the grooves: F_a >= 1.25 tan(alpha0) (F_r + 4 M / d_m) (Harris: F_r tan(alpha)
+      // at a 180 deg load zone, with margin). Below it no real bearing has an equilibrium.
+      const double M = fm * Fr_max * 0.25 * c.bearing.pitch_diameter_m;
+      const double needed =
+          1.25 * std::tan(c.bearing.contact_angle_rad) * (fr * Fr_max + 4.0 * M / c.bearing.pitch_diameter_m) / Fa_max;
+      fa = std::max(fa, needed * (1.0 + u(rng)));
+    }
+    c.operating.inner_speed_rad_s = wi;
+    c.operating.outer_speed_rad_s = wo;
+    c.operating.radial_load_N = fr * Fr_max;
+    c.operating.axial_load_N = m.axial_direction * fa * Fa_max;
+    c.operating.radial_load_angle_rad = 2.0 * constants::pi * u(rng);
+    c.operating.tilt_moment_Nm = fm * Fr_max * 0.25 * c.bearing.pitch_diameter_m;
+    c.operating.tilt_moment_angle_rad = 2.0 * constants::pi * u(rng);
+    std::ostringstream where;
+    where << "point " << i << ": inner " << wi / n_limit << ", outer " << wo / n_limit << " of the speed limit, Fr "
+          << fr << " at " << c.operating.radial_load_angle_rad << " rad, Fa " << fa << ", M " << fm << " at "
+          << c.operating.tilt_moment_angle_rad << " rad";
+    solve_point(c, st, where.str());
+  }
   return st;
 }
 
@@ -171,12 +267,12 @@ struct MapTotals {
   std::vector<std::string> failures;
 };
 
-MapTotals run_every_map() {
+template <class Run> MapTotals run_every_map(std::vector<MapCase> families, const Run& run) {
   MapTotals t;
   std::vector<int> all_iterations;
   double seconds = 0.0;
-  for (MapCase& m : map_cases()) {
-    const MapStatistics st = run_map(m);
+  for (MapCase& m : families) {
+    const MapStatistics st = run(m);
     t.solves += st.solves;
     t.failed += st.failures + st.above_tolerance;
     seconds += st.seconds;
@@ -186,7 +282,10 @@ MapTotals run_every_map() {
     std::printf("map %-42s %5d solves, %d failed, %d above 1e-9, median %d iterations, %.1f us per solve\n",
                 m.label.c_str(), st.solves, st.failures, st.above_tolerance, it.empty() ? 0 : it[it.size() / 2],
                 1e6 * st.seconds / st.solves);
-    if (!st.first_failure.empty()) t.failures.push_back(m.label + ": " + st.first_failure);
+    for (const std::string& f : st.what) {
+      t.failures.push_back(m.label + ": " + f);
+      std::printf("  failed: %s\n", f.c_str());
+    }
   }
   std::sort(all_iterations.begin(), all_iterations.end());
   std::printf("map total: %d solves, converged fraction %.6f, median %d iterations, %.1f us per solve\n", t.solves,
@@ -197,20 +296,41 @@ MapTotals run_every_map() {
 
 } // namespace
 
-// The target (issue 13): zero failures over the whole map. A known deviation today (docs/validation.md): the
-// angular-contact pairs fail at a few corners (outer ring at d_m n = 3e6 mm/min with the 4.2 GPa loads).
+// Issue 13: zero failures over the whole grid of every family (5 904 solves), every residual below 1e-9 of the load.
 TEST(QuasiStaticMap, ZeroFailuresOverEveryOperatingMap) {
-  const MapTotals t = run_every_map();
+  const MapTotals t = run_every_map(map_cases(), [](MapCase& m) { return run_map(m); });
   EXPECT_GE(t.solves, 5000);
   EXPECT_EQ(t.failed, 0);
   for (const std::string& f : t.failures) ADD_FAILURE() << f;
 }
 
-// Today's bound, so that the converged fraction cannot get worse unnoticed: at most 18 of the 5 5xx points fail
-// (measured 2026-12-16), every one a pair at the map's extreme corners; every other family converges everywhere.
-TEST(QuasiStaticMap, FailuresBoundedAndOnlyInPairs) {
-  const MapTotals t = run_every_map();
+// The same between the grid's lines: 300 seeded random points per family (17 families, with 15 and 40 deg contact
+// angles, a 50 um clearance, an X pair with spring preload and an O pair with displacement preload), both rings
+// rotating, any load and moment direction. The target is zero failures; a known deviation today (docs/validation.md,
+// map-2): 3 of 5 100 points fail, each a near-mechanism (loads of 1e-6 to 1e-4 of the 4.2 GPa load on a single
+// angular-contact row at speed, or a deep-groove ring carried by one ball under a 3e-6 N axial load).
+MapTotals run_random_maps() {
+  unsigned seed = 20261216;
+  return run_every_map(random_map_cases(), [&seed](MapCase& m) { return run_random_map(m, seed++, 300); });
+}
+
+TEST(QuasiStaticMap, ZeroFailuresAtRandomOperatingPoints) {
+  const MapTotals t = run_random_maps();
   EXPECT_GE(t.solves, 5000);
-  EXPECT_LE(t.failed, 18);
-  for (const std::string& f : t.failures) EXPECT_NE(f.find("pair"), std::string::npos) << f;
+  EXPECT_EQ(t.failed, 0);
+  for (const std::string& f : t.failures) ADD_FAILURE() << f;
+}
+
+// Today's bound on the random map (measured 2026-12-16): at most 3 failures, none in a family with a preload or
+// rollers, none with a load above 1e-3 of the family's 4.2 GPa load except the one-ball deep-groove point.
+TEST(QuasiStaticMap, RandomPointFailuresBounded) {
+  const MapTotals t = run_random_maps();
+  EXPECT_GE(t.solves, 5000);
+  EXPECT_LE(t.failed, 3);
+  for (const std::string& f : t.failures) {
+    EXPECT_EQ(f.find("preload"), std::string::npos) << f;
+    EXPECT_EQ(f.find("interference"), std::string::npos) << f;
+    EXPECT_EQ(f.find("roller"), std::string::npos) << f;
+    EXPECT_EQ(f.find("needle"), std::string::npos) << f;
+  }
 }

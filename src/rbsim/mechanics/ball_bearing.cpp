@@ -125,6 +125,35 @@ void contact_force(const GrooveCentre& C, double Rc, const T& C_xi, const T& C_e
   }
 }
 
+/// The inner contact's normal for the rolling kinematics. A loaded inner contact sets it; an open one has no rolling
+/// line (the line from the inner groove centre through the ball centre turns quickly as the ball moves, which made
+/// the centrifugal force of a ball resting on the outer raceway depend on a contact that carries nothing, and its
+/// equilibrium ill-posed at speed): the ball then rolls about the diameter through its outer contact. The two are
+/// blended over a gap of a quarter of the inner free distance (smoothstep in the gap) so that the ball's forces stay
+/// continuous, with a continuous derivative, when the inner contact opens or closes.
+template <class T>
+void rolling_inner_normal(const Contact<T>& in, const Contact<T>& out, double free_distance, T& n_xi, T& n_eta) {
+  using std::sqrt;
+  const double blend_gap = 0.25 * free_distance;
+  const double gap = -numerics::value_of(in.delta);
+  if (!(gap > 0.0)) {
+    n_xi = in.n_xi;
+    n_eta = in.n_eta;
+    return;
+  }
+  if (gap >= blend_gap) {
+    n_xi = T(-out.n_xi);
+    n_eta = T(-out.n_eta);
+    return;
+  }
+  const T u = T(-in.delta) / blend_gap;
+  const T w = 1.0 - u * u * (3.0 - 2.0 * u); // 1 at contact, 0 at the end of the blend
+  const T bx = w * in.n_xi - (1.0 - w) * out.n_xi, be = w * in.n_eta - (1.0 - w) * out.n_eta;
+  const T len = sqrt(bx * bx + be * be);
+  n_xi = bx / len;
+  n_eta = be / len;
+}
+
 class BallBearingModel {
 public:
   BallBearingModel(const BearingGeometry& g, const OperatingPoint& op, const QuasiStaticOptions& o)
@@ -199,6 +228,14 @@ public:
   [[nodiscard]] int unknowns() const { return g_.preload.kind == PreloadKind::spring_force ? 6 : 5; }
   [[nodiscard]] std::size_t ball_count() const { return psi_.size(); }
   [[nodiscard]] double inner_expansion() const { return inner_expansion_; }
+  /// Centrifugal force of a ball at the pitch radius with the epicyclic cage speed of the nominal contact angle (start
+  /// values only).
+  [[nodiscard]] double nominal_centrifugal_force() const {
+    if (!o_.centrifugal) return 0.0;
+    const double gamma = g_.element_diameter_m * std::cos(g_.free_contact_angle_rad()) / g_.pitch_diameter_m;
+    const double cage = 0.5 * ((1.0 - gamma) * wi_ + (1.0 + gamma) * wo_);
+    return mass_ * cage * cage * Rc_;
+  }
   [[nodiscard]] double outer_expansion() const { return outer_expansion_; }
   /// Forget the balls' last positions (a new start of the ring's equilibrium).
   void reset_balls() {
@@ -230,9 +267,9 @@ public:
   [[nodiscard]] BallKinematics kinematics(std::size_t b) const {
     const BallState& s = state_[b];
     const Contact<double>& in = s.eval.inner[s.eval.main_inner];
-    const bool far = in.delta < -0.75 * inner_[s.eval.main_inner].free_distance; // as in evaluate()
-    const ContactNormal ni =
-        far ? ContactNormal{-s.eval.outer.n_xi, -s.eval.outer.n_eta} : ContactNormal{in.n_xi, in.n_eta};
+    double ni_xi = 0.0, ni_eta = 0.0;
+    rolling_inner_normal(in, s.eval.outer, inner_[s.eval.main_inner].free_distance, ni_xi, ni_eta); // as evaluate()
+    const ContactNormal ni{ni_xi, ni_eta};
     return ball_kinematics(wi_, wo_, g_.element_diameter_m, Rc_ + s.c_eta, ni,
                            ContactNormal{s.eval.outer.n_xi, s.eval.outer.n_eta}, o_.race_control, inertia_);
   }
@@ -354,11 +391,8 @@ private:
     Contact<T>& in = e.inner[main];
     const double D = g_.element_diameter_m;
     if (spinning_ && speed_terms > 0.0) {
-      // The inner contact's normal sets the rolling kinematics; a ball whose centre has come near the inner groove's
-      // centre (a ring far from equilibrium during the iterations) has no defined normal there: it then rolls about
-      // the diameter through its outer contact.
-      const bool far = numerics::value_of(in.delta) < -0.75 * inner_[main].free_distance;
-      const T ni_xi = far ? T(-e.outer.n_xi) : in.n_xi, ni_eta = far ? T(-e.outer.n_eta) : in.n_eta;
+      T ni_xi, ni_eta;
+      rolling_inner_normal(in, e.outer, inner_[main].free_distance, ni_xi, ni_eta);
       const BallRotation<T> rot =
           ball_rotation(wi_, wo_, D, T(ce + Rc_), ni_xi, ni_eta, e.outer.n_xi, e.outer.n_eta, o_.race_control);
       if (o_.centrifugal) e.centrifugal = (speed_terms * mass_) * rot.cage * rot.cage * (ce + Rc_);
@@ -439,6 +473,22 @@ private:
     }
   }
 
+  /// The displacement of the ball centre for the fraction t of a Newton step, taken in polar coordinates about the
+  /// outer groove centre: the step's radial and tangential parts change the distance and the angle, so that a ball
+  /// resting on one raceway slides along the groove instead of leaving it along the tangent. Its tangential stiffness
+  /// is Q/rho, orders below the normal one when Q is small (a lightly loaded ball at speed, or one at a cage speed
+  /// near zero between counter-rotating rings): a straight step the length the linearisation asks for leaves the
+  /// groove by rho (1 - cos(step/rho)), and the line search had to cut it to nothing. Equal to t step to first order.
+  [[nodiscard]] Eigen::Vector2d along_outer_groove(const BallState& s, const Eigen::Vector2d& step, double t) const {
+    const Eigen::Vector2d rel(s.c_xi - outer_.xi, s.c_eta + Rc_ - (outer_.eta + outer_expansion_));
+    const double rho = rel.norm();
+    if (!(rho > 1e-3 * outer_.free_distance)) return t * step;
+    const Eigen::Vector2d n = rel / rho, tangent(n[1], -n[0]);
+    const double d_rho = t * n.dot(step), d_theta = t * tangent.dot(step) / rho;
+    const double theta = std::atan2(rel[0], rel[1]) + d_theta;
+    return (rho + d_rho) * Eigen::Vector2d(std::sin(theta), std::cos(theta)) - rel;
+  }
+
   /// Damped Newton on the ball centre with the exact 2x2 Jacobian. True when the net force is at its tolerance
   /// (1e-13 of the load scale or of the ball's own forces) or at the round-off floor of the ball's forces.
   bool newton_ball(BallState& s, double speed_terms, int max_iterations) const {
@@ -461,13 +511,16 @@ private:
     for (int it = 0; it <= max_iterations; ++it) {
       const double forces = ball_force_sum(e);
       if (norm <= 1e-13 * std::max(force_scale_, forces)) return true;
-      if (it == max_iterations) break;
+      // Out of iterations at the round-off floor of the ball's forces (a lightly loaded ball's approach is a small
+      // difference of two groove distances, so the floor lies above 1e-13 of its forces): as with no decrease below.
+      if (it == max_iterations) return norm <= 1e-12 * std::max(force_scale_, forces);
       Eigen::Matrix2d J;
       J << e.g[0].derivatives().transpose(), e.g[1].derivatives().transpose();
       const Eigen::Vector2d r(e.g[0].value(), e.g[1].value());
       Eigen::Vector2d step;
       const double det = J.determinant();
-      if (std::abs(det) > 1e-12 * J.squaredNorm()) {
+      const bool newton_step = std::abs(det) > 1e-12 * J.squaredNorm();
+      if (newton_step) {
         step = -J.partialPivLu().solve(r);
       } else {
         // No contact that resists the net force: move along it by the approach that force would give a contact.
@@ -496,16 +549,17 @@ private:
       double t = 1.0;
       bool accepted = false;
       for (int ls = 0; ls < 30; ++ls) {
-        const double x = s.c_xi + t * step[0], y = s.c_eta + t * step[1];
+        const Eigen::Vector2d to = newton_step ? along_outer_groove(s, step, t) : Eigen::Vector2d(t * step);
+        const double x = s.c_xi + to[0], y = s.c_eta + to[1];
         at(x, y, trial);
         ++evaluations_;
         const double n2 = norm2(trial.g);
         const bool energy_decrease =
-            slope < 0.0 && std::isfinite(n2) && elastic_energy(trial) - external.dot(t * step) <= E0 + 1e-4 * t * slope;
+            slope < 0.0 && std::isfinite(n2) && elastic_energy(trial) - external.dot(to) <= E0 + 1e-4 * t * slope;
         if (n2 < (1.0 - 1e-4 * t) * norm || energy_decrease ||
             n2 <= 1e-13 * std::max(force_scale_, ball_force_sum(trial))) {
-          s.c_xi += t * step[0];
-          s.c_eta += t * step[1];
+          s.c_xi = x;
+          s.c_eta = y;
           e = trial;
           norm = n2;
           accepted = true;
@@ -524,6 +578,13 @@ private:
   bool solve_ball(BallState& s) const {
     if (!s.initialised || !std::isfinite(s.c_xi) || !std::isfinite(s.c_eta)) start_on_line_of_centres(s);
     bool ok = newton_ball(s, 1.0, 60);
+    if (!ok && spinning_) {
+      // At speed, a ball that the inner ring does not reach rests at the bottom of the outer groove: try there first.
+      BallState seated = s;
+      seat_on_outer_raceway(seated);
+      ok = newton_ball(seated, 1.0, 20);
+      if (ok) s = seated;
+    }
     if (!ok) {
       s.initialised = false;
       start_on_line_of_centres(s);
@@ -593,8 +654,14 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
   const GrooveCentre& co = m.outer_centre();
   if (Fr > 0.0) {
     const double Q = 5.0 * Fr / (Z * std::max(std::cos(alpha0), 0.3));
-    const double dr =
-        std::max(0.0, 0.5 * g.radial_clearance_m) + series_approach(ci, co, Q) / std::max(std::cos(alpha0), 0.3);
+    // At speed the balls are seated outward by their centrifugal force and the rings' expansions open the
+    // clearance: the ring also travels the outer approach under that force and the expansions' difference.
+    const double seated = std::pow(m.nominal_centrifugal_force() / co.stiffness, 2.0 / 3.0) +
+                          std::max(0.0, m.outer_expansion() - m.inner_expansion());
+    // The gap is closed for the two balls either side of the load line whatever its direction (a start with a single
+    // ball touching has no stiffness across the load line, where the residual then cannot be reduced).
+    const double gap = (std::max(0.0, 0.5 * g.radial_clearance_m) + seated) / std::cos(constants::pi / Z);
+    const double dr = gap + series_approach(ci, co, Q) / std::max(std::cos(alpha0), 0.3);
     x[1] = applied[1] / Fr * dr;
     x[2] = applied[2] / Fr * dr;
   }
@@ -606,8 +673,9 @@ Eigen::VectorXd initial_guess(const BallBearingModel& m, const BearingGeometry& 
     const double Q = share * std::abs(applied[0]) / (Z * std::sin(a));
     double dx = series_approach(ci, co, Q) / std::sin(a);
     if (g.type == BearingType::deep_groove_ball) {
-      // Half the axial play, less what the radial start already closes.
-      dx += 0.5 * g.axial_play_m() * (Fr > 0.0 ? 0.5 : 1.0);
+      // Half the axial play, less what the radial start already closes (all of it when the axial load is small
+      // beside the radial one: the ring then stays near the groove's plane).
+      dx += 0.5 * g.axial_play_m() * std::abs(applied[0]) / (std::abs(applied[0]) + Fr);
     } else if (close_clearance) {
       // The axial shift that closes the clearance between the (first) inner groove and the outer groove: without
       // it a split inner ring at low speed starts with no ball touching the inner ring (no centrifugal force to
@@ -745,6 +813,33 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
 
 } // namespace
 
+namespace {
+
+/// A spring preload holds the spring-loaded row (the second) at the spring force F_s; the fixed row then carries
+/// F_1 = s_1 (F_a - s_2 F_s) in its contact direction (s_r: the row's contact direction along the axis). When that is
+/// negative the fixed row would have to pull: a constant-force spring has no equilibrium there (the spring closes
+/// to its stop), so the input is refused rather than solved into a contact on the back of the groove.
+void require_spring_can_carry(const BearingGeometry& g, const OperatingPoint& op, double axial_load) {
+  if (g.preload.kind != PreloadKind::spring_force || g.rows() != 2 || op.held[0]) return;
+  double s1 = 1.0, s2 = 1.0; // tandem
+  if (g.arrangement == Arrangement::back_to_back) s2 = -1.0;
+  if (g.arrangement == Arrangement::face_to_face) s1 = -1.0;
+  const double fixed_row = s1 * (axial_load - s2 * g.preload.force_N);
+  if (fixed_row < 0.0) {
+    std::ostringstream os;
+    const char* name = g.arrangement == Arrangement::back_to_back   ? "back-to-back"
+                       : g.arrangement == Arrangement::face_to_face ? "face-to-face"
+                                                                    : "tandem";
+    os << "an axial load of " << axial_load << " N leaves the fixed row of the spring-preloaded " << name << " pair "
+       << fixed_row << " N to carry (it can only push): the spring of " << g.preload.force_N
+       << " N (bearing.preload.force) has no equilibrium there; keep the axial load "
+       << (s1 > 0.0 ? "at least" : "at most") << " " << s2 * g.preload.force_N << " N or use a rigid preload";
+    throw InputError("operating.axial_load", os.str());
+  }
+}
+
+} // namespace
+
 QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& lub, const OperatingPoint& op,
                                      const QuasiStaticOptions& o) {
   QuasiStaticResult res;
@@ -752,6 +847,7 @@ QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& 
   applied_load_vector(op, applied);
   BallBearingModel model(g, op, o);
   const std::array<bool, 5> none{};
+  require_spring_can_carry(g, op, applied[0]);
 
   // A rigid preload given as a force: find the interference that gives that force at rest, then hold it.
   if (g.preload.kind == PreloadKind::rigid_force) {

@@ -72,9 +72,13 @@ RingSolution solve_ring_homotopy(const RingProblem& p, const Eigen::VectorXd& x0
   last.x = x0;
   int iterations = 0, stages = 0;
   // Decades of the spring, then the bearing alone. A stage that fails is retried from the last good state with a
-  // spring between the two (at most a few halvings of the decade's exponent).
+  // spring between the two (at most a few halvings of the decade's exponent); the step grows again only after two
+  // successes in a row, so that a failing last stage cannot alternate with the good one before it, and the number
+  // of stages is bounded.
+  constexpr int max_stages = 48;
   double log_k = 0.0;
   double step = 1.0;
+  bool after_failure = false;
   while (true) {
     const double k = log_k <= -8.5 ? 0.0 : std::pow(10.0, log_k);
     RingSolution s = solve_stage(p, last.x, x0, k);
@@ -84,9 +88,15 @@ RingSolution solve_ring_homotopy(const RingProblem& p, const Eigen::VectorXd& x0
       last = s;
       if (k == 0.0) break;
       log_k -= step;
-      step = std::min(1.0, 2.0 * step);
+      if (!after_failure) step = std::min(1.0, 2.0 * step);
+      after_failure = false;
+      if (stages >= max_stages) {
+        last.converged = false;
+        break;
+      }
     } else {
-      if (stages == 1 || step < 0.124) {
+      after_failure = true;
+      if (stages == 1 || step < 0.124 || stages >= max_stages) {
         last = s;
         last.converged = false;
         break;
