@@ -190,6 +190,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check("single ACBB without axial load", r.returncode == 2 and "operating.axial_load" in r.stderr, r.stderr)
     check("single ACBB leaves no output", not (tmp / "acbb_out").exists())
 
+    # 4b. A spring-preloaded O pair pushed against its spring by more than the spring force has no equilibrium.
+    spring = (examples / "p2_spindle_pair.toml").read_text()
+    spring = spring.replace('preload = { type = "rigid", force = "360 N" }', 'preload = { type = "spring", force = "360 N" }')
+    spring = spring.replace('axial_load = "0 N"', 'axial_load = "-1000 N"')
+    (tmp / "spring.toml").write_text(spring)
+    r = run("run", str(tmp / "spring.toml"), "--out", str(tmp / "spring_out"))
+    check("spring pair against its spring", r.returncode == 2 and "operating.axial_load" in r.stderr
+          and "bearing.preload.force" in r.stderr, r.stderr)
+    check("spring pair leaves no output", not (tmp / "spring_out").exists())
+
     # 5. Missing case file, syntax error, unknown example.
     r = run("run", str(tmp / "nope.toml"))
     check("missing file", r.returncode == 2 and "cannot read" in r.stderr, r.stderr)

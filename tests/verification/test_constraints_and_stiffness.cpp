@@ -1,6 +1,9 @@
 // Held DOFs, moments about any axis, roller slicing per ISO/TS 16281 and the bearing stiffness matrix (issue 13).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "../test_support.hpp"
@@ -221,4 +224,68 @@ TEST(Stiffness, SymmetricAtRestSlightlyAsymmetricAtSpeed) {
   EXPECT_LT(rest_asym, 2e-4);
   EXPECT_GT(fast_asym, rest_asym);
   EXPECT_LT(fast_asym, 0.05);
+}
+
+namespace {
+
+/// The operating point with its applied load vector (axial, radial y, radial z, moment y, moment z) set from
+/// components, the form in which the solver reports it (QuasiStaticResult::applied).
+void set_applied(Case& c, const std::array<double, 5>& F) {
+  c.operating.axial_load_N = F[0];
+  c.operating.radial_load_N = std::hypot(F[1], F[2]);
+  c.operating.radial_load_angle_rad = std::atan2(F[2], F[1]);
+  c.operating.tilt_moment_Nm = std::hypot(F[3], F[4]);
+  c.operating.tilt_moment_angle_rad = std::atan2(-F[3], F[4]); // (M_y, M_z) = M (-sin phi, cos phi)
+}
+
+} // namespace
+
+// The compliance C = K^-1 predicts the displacement change of two runs whose loads differ by a small amount (central
+// difference, 1e-4 of the load scale per component), on every free DOF, to 1e-3 of the largest change: a
+// deep-groove bearing, an angular-contact pair at speed, a cylindrical roller bearing (axial row excluded: held).
+TEST(Stiffness, ComplianceMatchesTheDisplacementOfASmallLoadChange) {
+  for (const char* name : {"deep_groove_209", "p2_spindle_pair", "p3_nu232"}) {
+    Case c = test::example_case(name);
+    const bool ball = is_ball(c.bearing.type);
+    const QuasiStaticResult q0 = solve(c);
+    std::array<double, 5> F{};
+    for (int k = 0; k < 5; ++k) F[k] = q0.applied[k];
+    // Loads in the applied vector's convention, from the components the solver reports: a non-trivial point.
+    if (ball)
+      F = {800.0, 2500.0, -1200.0, 3.0, -2.0};
+    else
+      F = {0.0, 40e3, 15e3, 0.0, 0.0};
+    set_applied(c, F);
+    const QuasiStaticResult q = solve(c);
+    for (int k = 0; k < 5; ++k) ASSERT_NEAR(q.applied[k], F[k], 1e-9 * (1.0 + std::abs(F[k]))) << name << k;
+    const int first = ball ? 0 : 1;
+    const int n = 5 - first;
+    Eigen::MatrixXd K(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) K(i, j) = q.stiffness[first + i][first + j];
+    const double scale = std::max(std::abs(F[0]), std::hypot(F[1], F[2]));
+    for (int k = first; k < 5; ++k) {
+      const double h = 1e-4 * (k < 3 ? scale : scale * 0.25 * c.bearing.pitch_diameter_m);
+      std::array<double, 5> u[2];
+      Eigen::VectorXd dF(n);
+      double Fk[2];
+      for (int side = 0; side < 2; ++side) {
+        std::array<double, 5> Fs = F;
+        Fs[k] += side == 0 ? h : -h;
+        Case d = c;
+        set_applied(d, Fs);
+        const QuasiStaticResult qs = solve(d);
+        u[side] = displacement(qs);
+        Fk[side] = qs.applied[k];
+      }
+      dF.setZero();
+      dF[k - first] = Fk[0] - Fk[1];
+      const Eigen::VectorXd predicted = K.fullPivLu().solve(dF);
+      double largest = 0.0;
+      for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(predicted[i]));
+      for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(u[0][first + i] - u[1][first + i], predicted[i], 1e-3 * largest)
+            << name << ": load " << k << ", displacement " << first + i;
+    }
+  }
 }
