@@ -78,7 +78,8 @@ foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent
-                     KnownDeviationP3.NU2232HalvesMaximumRollerSlipAtCaseC)
+                     KnownDeviationP3.NU2232HalvesMaximumRollerSlipAtCaseC
+                     KnownDeviationP1.CageLandTermIsPetrovWithTheRadialClearance)
   add_test(NAME validation.known_deviation.${row} COMMAND validation_known_deviations --gtest_filter=${row})
   set_tests_properties(validation.known_deviation.${row} PROPERTIES WILL_FAIL TRUE)
   if(row MATCHES "Fem")

@@ -178,3 +178,23 @@ TEST(KnownDeviationP3, NU2232HalvesMaximumRollerSlipAtCaseC) {
   const SlipResult nu232 = run_slip(base).result, wide = run_slip(test::p3_nu2232(base, false)).result;
   EXPECT_LT(wide.roller_slip_max, 0.7 * nu232.roller_slip_max);
 }
+
+// Issue 14: harris_six's cage-land term by hand from Petrov's short-journal law with the P1 example's numbers,
+// P = F (d_l/2) |dw|, F = pi eta w d_l^2 |dw| / (2 delta) with delta the RADIAL land clearance (half the case file's
+// diametral value; the slip model and the ball dynamics use it). harris_six puts the diametral clearance in, so the
+// term is half this (ratio 0.5). Applying the fix moves every P1 table (docs/validation.md, known deviations), so it
+// lands with the re-run of issue 14.
+TEST(KnownDeviationP1, CageLandTermIsPetrovWithTheRadialClearance) {
+  Case c = test::example_case("p1_split_inner_ring");
+  c.analyses = {"quasi_static", "losses"};
+  const Results r = run_case(c);
+  const LossReport& h = r.losses.front();
+  ASSERT_EQ(h.model, "harris_six");
+  ASSERT_EQ(c.bearing.cage.guidance, CageGuidance::outer_ring);
+  const double eta = c.lubricant.dynamic_viscosity_Pa_s(c.operating.lubricant_temperature_K);
+  const double dw = std::abs(r.quasi_static->cage_speed_rad_s - c.operating.outer_speed_rad_s);
+  const double d = c.bearing.cage.land_diameter_m, w = c.bearing.cage.land_width_m;
+  const double delta = 0.5 * c.bearing.cage.land_clearance_m;
+  const double F = constants::pi * eta * w * d * d * dw / (2.0 * delta);
+  EXPECT_NEAR(h.by_source_W.at("cage_land") / (F * 0.5 * d * dw), 1.0, 1e-9);
+}
