@@ -133,3 +133,19 @@ TEST(HarrisSix, TotalHeatIsTorqueTimesSpeed) {
        {"elastic_hysteresis", "differential_sliding", "spin", "ball_cage", "cage_land", "viscous_drag"})
     EXPECT_GT(h.by_source_W.at(source), 0.0) << source;
 }
+
+// Bound of the known deviation KnownDeviationP1.CageLandTermIsPetrovWithTheRadialClearance (issue 14): today
+// harris_six's cage-land term is exactly half of Petrov's law with the radial land clearance (the diametral one is
+// used); it must not drift further. Hand calculation with the P1 example's numbers.
+TEST(HarrisSix, CageLandTermStaysAtHalfOfPetrovUntilIssue14) {
+  Case c = test::example_case("p1_split_inner_ring");
+  c.analyses = {"quasi_static", "losses"};
+  const Results r = run_case(c);
+  const LossReport& h = r.losses.front();
+  ASSERT_EQ(h.model, "harris_six");
+  const double eta = c.lubricant.dynamic_viscosity_Pa_s(c.operating.lubricant_temperature_K);
+  const double dw = std::abs(r.quasi_static->cage_speed_rad_s - c.operating.outer_speed_rad_s);
+  const double d = c.bearing.cage.land_diameter_m, w = c.bearing.cage.land_width_m;
+  const double F = constants::pi * eta * w * d * d * dw / (2.0 * 0.5 * c.bearing.cage.land_clearance_m);
+  EXPECT_NEAR(h.by_source_W.at("cage_land") / (F * 0.5 * d * dw), 0.5, 1e-9);
+}
