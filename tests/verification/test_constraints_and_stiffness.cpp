@@ -247,14 +247,9 @@ TEST(Stiffness, ComplianceMatchesTheDisplacementOfASmallLoadChange) {
   for (const char* name : {"deep_groove_209", "p2_spindle_pair", "p3_nu232"}) {
     Case c = test::example_case(name);
     const bool ball = is_ball(c.bearing.type);
-    const QuasiStaticResult q0 = solve(c);
-    std::array<double, 5> F{};
-    for (int k = 0; k < 5; ++k) F[k] = q0.applied[k];
-    // Loads in the applied vector's convention, from the components the solver reports: a non-trivial point.
-    if (ball)
-      F = {800.0, 2500.0, -1200.0, 3.0, -2.0};
-    else
-      F = {0.0, 40e3, 15e3, 0.0, 0.0};
+    // A non-trivial load in the applied vector's convention (axial, radial y, z, moment y, z).
+    const std::array<double, 5> F = ball ? std::array<double, 5>{800.0, 2500.0, -1200.0, 3.0, -2.0}
+                                         : std::array<double, 5>{0.0, 40e3, 15e3, 0.0, 0.0};
     set_applied(c, F);
     const QuasiStaticResult q = solve(c);
     for (int k = 0; k < 5; ++k) ASSERT_NEAR(q.applied[k], F[k], 1e-9 * (1.0 + std::abs(F[k]))) << name << k;
