@@ -2,6 +2,7 @@
 // Helpers shared by the tests: load a shipped example and run its quasi-static analysis.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -79,6 +80,17 @@ inline Case p3_nu2232(Case c, bool inner_guided) {
 inline std::string example_text(const std::string& name) {
   std::ifstream in(std::string(RBSIM_SOURCE_DIR) + "/examples/" + name + ".toml");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Cage-land power by hand from Petrov's short-journal law with a case's numbers (issue 14's hand calculation):
+/// P = F (d_l/2) |dw|, F = pi eta w d_l^2 |dw| / (2 delta), delta the radial land clearance (half the case file's
+/// diametral value), eta at the case temperature, dw the cage speed relative to its outer-ring land.
+inline double petrov_cage_land_power_W(const Case& c, double cage_speed_rad_s) {
+  const double eta = c.lubricant.dynamic_viscosity_Pa_s(c.operating.lubricant_temperature_K);
+  const double dw = std::abs(cage_speed_rad_s - c.operating.outer_speed_rad_s);
+  const double d = c.bearing.cage.land_diameter_m, w = c.bearing.cage.land_width_m;
+  const double F = 3.14159265358979323846 * eta * w * d * d * dw / (2.0 * 0.5 * c.bearing.cage.land_clearance_m);
+  return F * 0.5 * d * dw;
 }
 
 } // namespace rbsim::test

@@ -143,9 +143,6 @@ TEST(HarrisSix, CageLandTermStaysAtHalfOfPetrovUntilIssue14) {
   const Results r = run_case(c);
   const LossReport& h = r.losses.front();
   ASSERT_EQ(h.model, "harris_six");
-  const double eta = c.lubricant.dynamic_viscosity_Pa_s(c.operating.lubricant_temperature_K);
-  const double dw = std::abs(r.quasi_static->cage_speed_rad_s - c.operating.outer_speed_rad_s);
-  const double d = c.bearing.cage.land_diameter_m, w = c.bearing.cage.land_width_m;
-  const double F = constants::pi * eta * w * d * d * dw / (2.0 * 0.5 * c.bearing.cage.land_clearance_m);
-  EXPECT_NEAR(h.by_source_W.at("cage_land") / (F * 0.5 * d * dw), 0.5, 1e-9);
+  EXPECT_NEAR(h.by_source_W.at("cage_land") / test::petrov_cage_land_power_W(c, r.quasi_static->cage_speed_rad_s), 0.5,
+              1e-9);
 }
