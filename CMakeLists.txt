@@ -69,6 +69,7 @@ add_library(rbsim
   src/rbsim/traction/traction.cpp
   src/rbsim/traction/dowson.cpp
   src/rbsim/losses/loss_report.cpp
+  src/rbsim/losses/heat_placement.cpp
   src/rbsim/losses/loss_context.cpp
   src/rbsim/losses/static_capacity.cpp
   src/rbsim/losses/whole_bearing.cpp

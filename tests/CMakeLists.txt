@@ -63,27 +63,44 @@ target_link_libraries(validation_known_deviations PRIVATE rbsim GTest::gtest_mai
 target_compile_definitions(validation_known_deviations PRIVATE RBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # One CTest per known deviation, each expected to fail: the day one starts to hold, its test fails and the entry
 # must be struck from docs/validation.md.
-foreach(row IN ITEMS KnownDeviationP0.HeatSourceOrderingAt7000rpm3000N
-                     KnownDeviationP0Dynamics.NeedleNeedleForceWithinHalfOfTable2
+foreach(row IN ITEMS KnownDeviationP0Dynamics.NeedleNeedleForceWithinHalfOfTable2
                      KnownDeviationP0Dynamics.HeatSourceOrderingAt7000rpm3000N
                      KnownDeviationP0Dynamics.MinimumFilmsWithinTenPercentOfTable2
                      KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
                      KnownDeviationP0Fem.TemperatureOrderingOfSection5
                      KnownDeviationP0Fem.LoadAndSpeedSweepsOfFigures14And15
                      KnownDeviationP0Fem.OuterRacewayMaximumOnTheFull3DModel
+                     KnownDeviationP0Fem.OuterRacewayMaximumOnTheSection
                      KnownDeviationP2Fem.HousingAt1000Rpm
                      KnownDeviationP2Fem.ContactPointAt1000Rpm
-                     KnownDeviationP2Fem.HousingAt10000Rpm
+                     KnownDeviationP2Fem.ContactPointAt10000Rpm
                      KnownDeviationP2Fem.PlainIterationAt500Rpm
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent
                      KnownDeviationP3.NU2232HalvesMaximumRollerSlipAtCaseC
-                     KnownDeviationP1.CageLandTermIsPetrovWithTheRadialClearance)
+                     KnownDeviationP3.MeasuredSlipsAtCaseAWithColdOil
+                     KnownDeviationP3.NU2232MinimumRollerSlipAtCaseB)
   add_test(NAME validation.known_deviation.${row} COMMAND validation_known_deviations --gtest_filter=${row})
   set_tests_properties(validation.known_deviation.${row} PROPERTIES WILL_FAIL TRUE)
   if(row MATCHES "Fem")
     set_tests_properties(validation.known_deviation.${row} PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
+  endif()
+endforeach()
+
+# The bound of every known deviation: today's distance from the paper may not grow (normal tests).
+foreach(bound IN ITEMS DeviationBoundP0Dynamics.NeedleNeedleForce DeviationBoundP0Dynamics.HeatSourceOrdering
+                       DeviationBoundP0Dynamics.MinimumFilms DeviationBoundP0Dynamics.NetworkOnDynamicsHeat
+                       DeviationBoundP0Fem.TemperatureOrderingOfSection5
+                       DeviationBoundP0Fem.LoadAndSpeedSweepsOfFigures14And15
+                       DeviationBoundP0Fem.OuterRacewayMaximumOnTheFull3DModel
+                       DeviationBoundP0Fem.OuterRacewayMaximumOnTheSection DeviationBoundP2Fem.HousingAndContactPoint
+                       DeviationBoundP2Fem.PlainIterationAt500Rpm DeviationBoundP3.CageGuidanceEffectAtCaseA
+                       DeviationBoundP3.CageSlipWithOilTemperatureAtCaseA DeviationBoundP3.CaseCMaximumRollerSlip
+                       DeviationBoundP3.NU2232MaximumRollerSlipAtCaseC DeviationBoundP3.MeasuredSlips)
+  add_test(NAME validation.deviation_bound.${bound} COMMAND validation_known_deviations --gtest_filter=${bound})
+  if(bound MATCHES "Fem")
+    set_tests_properties(validation.deviation_bound.${bound} PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 

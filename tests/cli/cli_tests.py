@@ -44,6 +44,29 @@ with tempfile.TemporaryDirectory() as tmp:
             continue
         summary = json.loads((out / "summary.json").read_text())
         check(f"{case.name} finite", all_finite(summary))
+        # The energy ledger (issue 14): every watt of the heat model reaches the stage; steady stages close.
+        for stage in ("thermal", "fem"):
+            if stage not in summary:
+                continue
+            e = summary[stage]["energy"]
+            scale = max(abs(e["loss_model_total_W"]), 1e-12)
+            check(f"{case.name} {stage}.energy heat_in = loss model total",
+                  abs(e["heat_in_W"] - e["loss_model_total_W"]) <= 1e-6 * scale, e)
+            steady = stage == "fem" or summary["thermal"]["mode"] == "steady"
+            if steady:
+                check(f"{case.name} {stage}.energy heat_in = heat_out",
+                      abs(e["heat_in_W"] - e["heat_out_W"]) <= 1e-6 * scale, e)
+            # Coupled runs report the final state: the losses of the heat model are the heat the stage ended on.
+            models = [summary["losses"]] + summary["losses"].get("comparison", []) if "losses" in summary else []
+            same = [m for m in models if m["model"] == e["loss_model"]]
+            if same:
+                check(f"{case.name} losses.{e['loss_model']} total = {stage} heat at the final state",
+                      abs(same[0]["total_W"] - e["loss_model_total_W"]) <= 1e-9 * scale,
+                      (same[0]["total_W"], e["loss_model_total_W"]))
+            if "coupling" in summary and stage == "thermal":
+                its = summary["coupling"]["iterations"]
+                check(f"{case.name} last coupling entry = final heat",
+                      abs(its[-1]["power_W"] - e["loss_model_total_W"]) <= 1e-9 * scale, its[-1])
         ex = run("example", case.stem)
         check(f"example {case.stem}", ex.returncode == 0 and ex.stdout == case.read_text())
         if "quasi_static" not in summary:  # slip-only (series, study), dynamics and fem cases

@@ -19,14 +19,20 @@ Case p1_condition(double axial_N, double radial_N) {
 const double table4[5][2] = {{3123, 2611}, {3399, 2611}, {3821, 2598}, {4105, 2596}, {4657, 2607}};
 } // namespace
 
-// Eq. 32 at the test point: delta(16000, 9.3) = 0.7272 (minus signs restored, MODELS.md).
-TEST(ValidationP1Network, PenetrationRateAtTheTestPoint) {
-  EXPECT_NEAR(p1_penetration_rate(16000.0, 9.3),
-              0.6193 - 3.83e-5 * 16000 + 0.0712 * 9.3 + 8.825e-10 * 16000 * 16000 - 0.004 * 9.3 * 9.3 +
-                  1.2e-6 * 16000 * 9.3,
-              1e-12);
-  EXPECT_GT(p1_penetration_rate(16000.0, 9.3), 0.0);
-  EXPECT_LT(p1_penetration_rate(16000.0, 9.3), 1.0);
+// Eq. 32 as read (MODELS.md P1 item 6: the minus signs restored): a share of the oil, 0 < delta < 1, over the rig's
+// whole range of speeds and flows (P1 sec. 3: 8000-20 000 r/min, 5-15 L/min), without the clamp to [1e-3, 1] ever
+// acting; with the printed plus signs delta exceeds 2 at the test point (the reading this row checks). P1 prints no
+// value of delta; 0.7272 at 16 000 r/min and 9.3 L/min is rbsim's.
+TEST(ValidationP1Network, PenetrationRateIsAShareOverTheRigsRange) {
+  for (double n = 8000.0; n <= 20000.0; n += 1000.0)
+    for (double m = 5.0; m <= 15.0; m += 0.5) {
+      const double d = p1_penetration_rate(n, m);
+      EXPECT_GT(d, 0.05) << n << " r/min, " << m << " L/min";
+      EXPECT_LT(d, 0.95) << n << " r/min, " << m << " L/min";
+    }
+  const double printed =
+      0.6193 + 3.83e-5 * 16000 + 0.0712 * 9.3 + 8.825e-10 * 16000 * 16000 + 0.004 * 9.3 * 9.3 + 1.2e-6 * 16000 * 9.3;
+  EXPECT_GT(printed, 2.0);
 }
 
 // P1's finding (sec. 4): with the corrected network (delta < 1) the outer ring runs hotter than with delta = 1,

@@ -326,8 +326,10 @@ TEST(NeedleDynamics, AnalysisWindowMatchesTheQuasiStaticLosses) {
   EXPECT_NEAR(w.max_inner_load_N / q.max_inner_load_N, 1.0, 0.03);
   EXPECT_NEAR(w.hysteresis_W / local.by_source_W.at("elastic_hysteresis"), 1.0, 0.05);
   EXPECT_NEAR(w.oil_drag_W / local.by_source_W.at("oil_drag"), 1.0, 0.05);
-  EXPECT_GE(w.raceway_sliding_power_W, 0.0);
-  EXPECT_GE(w.needle_needle_power_W, 0.0);
+  // Rolling at the epicyclic speed: the raceway sliding heat is a small part of the rolling heats (it would not be
+  // if the needles skidded; the needle-needle heat is bounded in known_deviations.cpp).
+  EXPECT_GT(w.raceway_sliding_power_W, 0.0);
+  EXPECT_LT(w.raceway_sliding_power_W, 0.1 * (w.hysteresis_W + w.oil_drag_W));
   EXPECT_NEAR(w.mean_orbit_speed_rad_s / r.dynamics->epicyclic_orbit_speed_rad_s, 1.0, 0.005);
   EXPECT_EQ(static_cast<int>(r.dynamics->samples.size()), 40); // 0.5 revolutions x 80 outputs
 }

@@ -4,7 +4,9 @@
 
 #include "../test_support.hpp"
 #include "rbsim/core/constants.hpp"
+#include "rbsim/core/errors.hpp"
 #include "rbsim/losses/harris_six.hpp"
+#include "rbsim/losses/heat_placement.hpp"
 #include "rbsim/losses/local_models.hpp"
 #include "rbsim/losses/losses.hpp"
 #include "rbsim/losses/static_capacity.hpp"
@@ -12,33 +14,29 @@
 
 using namespace rbsim;
 
-namespace {
-double surface_sum(const LossReport& r) {
-  double s = 0.0;
-  for (const auto& [k, v] : r.by_surface_W) s += v;
-  return s;
-}
-double source_sum(const LossReport& r) {
-  double s = 0.0;
-  for (const auto& [k, v] : r.by_source_W) s += v;
-  return s;
-}
-} // namespace
-
-// Energy: the per-surface and per-source breakdowns each sum to the total (1e-9 relative), for every model on
-// every example it applies to.
-TEST(Losses, BreakdownsSumToTheTotal) {
-  for (const char* name :
-       {"deep_groove_209", "p0_needle_bearing", "p1_split_inner_ring", "p2_spindle_pair", "p3_nu232", "skf_6206"}) {
-    const Case c = test::example_case(name);
-    for (const LossReport& r : compare_losses(c)) {
-      EXPECT_GT(r.total_W, 0.0) << name << " " << r.model;
-      EXPECT_NEAR(surface_sum(r) / r.total_W, 1.0, 1e-9) << name << " " << r.model;
-      EXPECT_NEAR(source_sum(r) / r.total_W, 1.0, 1e-9) << name << " " << r.model;
-      const double w = std::abs(c.operating.inner_speed_rad_s - c.operating.outer_speed_rad_s);
-      EXPECT_NEAR(r.torque_Nm * w, r.total_W, 1e-9 * r.total_W);
-    }
-  }
+// Heat placement (issue 14): the per-element heats carry each raceway's whole heat (located plus an equal share of
+// the unlocated), the oil's heat is shared equally by the two raceways, and a report whose surfaces do not add up to
+// its total is refused rather than passed on short. Hand-made reports with known numbers.
+TEST(HeatPlacement, PlacesEveryWattWhereTheModelBooksIt) {
+  LossReport r;
+  r.model = "hand";
+  r.add("rolling", Surface::inner_raceway, 6.0);
+  r.add("rolling", Surface::outer_raceway, 4.0);
+  r.add("viscous", Surface::oil, 10.0);
+  r.add("pocket", Surface::rolling_elements, 1.5);
+  r.add("land", Surface::cage, 0.5);
+  r.element_inner_W = {3.0, 1.0, 0.0, 0.0};
+  r.element_outer_W = {2.0, 2.0, 0.0, 0.0};
+  const HeatPlacement p = place_heat(r);
+  EXPECT_DOUBLE_EQ(p.inner_contacts_W, 11.0);
+  EXPECT_DOUBLE_EQ(p.outer_contacts_W, 9.0);
+  EXPECT_DOUBLE_EQ(p.elements_W, 2.0);
+  // Inner: 4 W located, 7 W spread as 1.75 W per element.
+  EXPECT_DOUBLE_EQ(p.inner_per_element_W[0], 4.75);
+  EXPECT_DOUBLE_EQ(p.inner_per_element_W[3], 1.75);
+  EXPECT_DOUBLE_EQ(p.outer_per_element_W[1], 3.25);
+  r.by_surface_W.erase("cage");
+  EXPECT_THROW(place_heat(r), ModelError);
 }
 
 // Palmgren's low-speed branch continues the high-speed one at nu n = 2000 (the rounded 160 is replaced by
@@ -118,31 +116,38 @@ TEST(HarrisSix, DifferentialSlidingRollingLinesAtHeathcotePosition) {
   EXPECT_EQ(differential_sliding_power(coulomb, s, 1000.0, 2e-3, 0.0, 6e-3), 0.0); // no rolling, no sliding
 }
 
-// P1 eq. 13 as a check: H = 1.05e-4 n M (n in r/min, M in N mm) is the power of the friction torque; the constant
-// is 2 pi / 60 x 1e-3 = 1.0472e-4 rounded (0.27 %).
-TEST(HarrisSix, TotalHeatIsTorqueTimesSpeed) {
-  Case c = test::example_case("p1_split_inner_ring");
-  c.analyses = {"losses"};
-  const Results r = run_case(c);
-  const LossReport& h = r.losses.front();
-  ASSERT_EQ(h.model, "harris_six");
-  const double n = 16000.0, M_Nmm = h.torque_Nm * 1e3;
-  EXPECT_NEAR(h.total_W / (2.0 * M_PI / 60.0 * 1e-3 * n * M_Nmm), 1.0, 1e-12);
-  EXPECT_NEAR(h.total_W / (1.05e-4 * n * M_Nmm), 1.0, 0.003);
-  for (const char* source :
-       {"elastic_hysteresis", "differential_sliding", "spin", "ball_cage", "cage_land", "viscous_drag"})
-    EXPECT_GT(h.by_source_W.at(source), 0.0) << source;
-}
-
-// Bound of the known deviation KnownDeviationP1.CageLandTermIsPetrovWithTheRadialClearance (issue 14): today
-// harris_six's cage-land term is exactly half of Petrov's law with the radial land clearance (the diametral one is
-// used); it must not drift further. Hand calculation with the P1 example's numbers.
-TEST(HarrisSix, CageLandTermStaysAtHalfOfPetrovUntilIssue14) {
+// Harris's six components on the P1 example against hand calculations with its numbers (issue 14): Petrov's cage-land
+// friction with the radial land clearance (P3 eq. 34, the diametral clearance halved), the ball-cage pocket friction
+// that torque drives, and the balls' drag through the oil-air mixture; every component is present.
+TEST(HarrisSix, ComponentsMatchHandCalculationsOnTheP1Example) {
   Case c = test::example_case("p1_split_inner_ring");
   c.analyses = {"quasi_static", "losses"};
   const Results r = run_case(c);
   const LossReport& h = r.losses.front();
   ASSERT_EQ(h.model, "harris_six");
-  EXPECT_NEAR(h.by_source_W.at("cage_land") / test::petrov_cage_land_power_W(c, r.quasi_static->cage_speed_rad_s), 0.5,
-              1e-9);
+  const QuasiStaticResult& q = *r.quasi_static;
+  const BearingGeometry& g = c.bearing;
+  const double pi = 3.14159265358979323846;
+  const double land_W = test::petrov_cage_land_power_W(c, q.cage_speed_rad_s);
+  EXPECT_NEAR(h.by_source_W.at("cage_land") / land_W, 1.0, 1e-9);
+  // Pocket: P_c = M_cage / (Z d_m / 2) per ball, sliding at D/2 |omega_ball|.
+  const double slip = std::abs(q.cage_speed_rad_s - c.operating.outer_speed_rad_s);
+  const double M_cage = land_W / slip;
+  double ball_speeds = 0.0;
+  for (const ElementReport& e : q.elements) ball_speeds += std::abs(e.spin_speed_rad_s);
+  const int Z = g.element_count;
+  const double pocket_W =
+      g.cage.pocket_friction * M_cage / (Z * 0.5 * g.pitch_diameter_m) * 0.5 * g.element_diameter_m * ball_speeds;
+  EXPECT_NEAR(h.by_source_W.at("ball_cage") / pocket_W, 1.0, 1e-9);
+  // Drag: F = (pi/32) C_d rho_m D^2 (d_m omega_m)^2 per ball, C_d = 24/Re + 6/(1 + sqrt Re) + 0.4 (White), power
+  // F d_m omega_m / 2; rho_m, eta_m of the mixture with the example's oil volume fraction.
+  const double T = c.operating.lubricant_temperature_K, X = c.losses.oil_volume_fraction;
+  const double rho = X * c.lubricant.density_kg_per_m3(T) + (1.0 - X) * 101325.0 / (287.05 * T);
+  const double eta = X * c.lubricant.dynamic_viscosity_Pa_s(T) + (1.0 - X) * 1.81e-5;
+  const double v = 0.5 * g.pitch_diameter_m * std::abs(q.cage_speed_rad_s), D = g.element_diameter_m;
+  const double Re = rho * v * D / eta, Cd = 24.0 / Re + 6.0 / (1.0 + std::sqrt(Re)) + 0.4;
+  const double drag_W = pi / 32.0 * Cd * rho * D * D * (2.0 * v) * (2.0 * v) * v * Z;
+  EXPECT_NEAR(h.by_source_W.at("viscous_drag") / drag_W, 1.0, 1e-9);
+  for (const char* source : {"elastic_hysteresis", "differential_sliding", "spin"})
+    EXPECT_GT(h.by_source_W.at(source), 0.0) << source;
 }

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/dynamics/stiff_integrator.hpp"
 #include "rbsim/losses/loss_report.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

@@ -63,9 +63,8 @@ DynamicsSample sample_state(const Case& c, const QuasiStaticResult& q, const dou
   s.heat.warnings.clear();
   for (std::size_t j = 0; j < snap.inner_sliding_power_W.size(); ++j) {
     const double Pi = snap.inner_sliding_power_W[j], Po = snap.outer_sliding_power_W[j];
-    s.heat.add("differential_sliding", Surface::inner_raceway, 0.5 * Pi);
-    s.heat.add("differential_sliding", Surface::outer_raceway, 0.5 * Po);
-    s.heat.add("differential_sliding", Surface::rolling_elements, 0.5 * (Pi + Po));
+    s.heat.add("differential_sliding", Surface::inner_raceway, Pi);
+    s.heat.add("differential_sliding", Surface::outer_raceway, Po);
     s.heat.element_inner_W[j] += Pi;
     s.heat.element_outer_W[j] += Po;
   }

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/fem/heat_problem.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

@@ -13,6 +13,7 @@
 #include "rbsim/coupling/relaxation.hpp"
 #include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/fem/rig_geometry.hpp"
+#include "rbsim/losses/heat_placement.hpp"
 
 namespace rbsim {
 
@@ -93,22 +94,20 @@ fem::Problem rig_problem(const Case& c, const MechanicsAndLosses& ml, const RigL
   const double ring_volume =
       pi * (std::pow(L.outer_raceway - L.layer, 2) - std::pow(L.inner_raceway + L.layer, 2)) * L.band;
   const double fraction = g.element_count * pi * Dw * Dw * Dw / 6.0 / ring_volume;
-  pb.materials["balls"] = {g.element_material.thermal_conductivity_W_per_mK * std::min(fraction, 1.0), 0.0, {}};
-  // Heat per row and raceway: the located contact heats, scaled so that the raceways carry the whole loss.
-  double Hi = 0.0, He = 0.0;
-  raceway_heat(ml.losses, &Hi, &He);
+  // The loss model's heat where it places it (heat_placement.hpp): each row's contact heats in its raceway bands
+  // (a row's located heat plus an equal share of the unlocated), the elements' own heat in the ball ring.
+  const HeatPlacement placed = place_heat(ml.losses);
+  pb.materials["balls"] = {g.element_material.thermal_conductivity_W_per_mK * std::min(fraction, 1.0),
+                           placed.elements_W / mesh.body_measure("balls"),
+                           {}};
   std::vector<double> inner(rows, 0.0), outer(rows, 0.0);
-  double located_i = 0.0, located_o = 0.0;
   for (std::size_t j = 0; j < ml.state.elements.size(); ++j) {
     const int row = std::clamp(ml.state.elements[j].row, 0, rows - 1);
-    if (j < ml.losses.element_inner_W.size()) inner[row] += ml.losses.element_inner_W[j];
-    if (j < ml.losses.element_outer_W.size()) outer[row] += ml.losses.element_outer_W[j];
+    if (j < placed.inner_per_element_W.size()) inner[row] += placed.inner_per_element_W[j];
+    if (j < placed.outer_per_element_W.size()) outer[row] += placed.outer_per_element_W[j];
   }
-  for (int k = 0; k < rows; ++k) located_i += inner[k], located_o += outer[k];
-  for (int k = 0; k < rows; ++k) {
-    inner[k] = located_i > 0.0 ? Hi * inner[k] / located_i : Hi / rows;
-    outer[k] = located_o > 0.0 ? He * outer[k] / located_o : He / rows;
-  }
+  if (ml.state.elements.empty())
+    for (int k = 0; k < rows; ++k) inner[k] = placed.inner_contacts_W / rows, outer[k] = placed.outer_contacts_W / rows;
   // Every row's bands have the same radii and width: a row's band volume is the meshed body's share, so that the
   // sources integrate to the powers exactly.
   const double Vi = mesh.body_measure("inner_contact") / rows, Vo = mesh.body_measure("outer_contact") / rows;
@@ -174,7 +173,9 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
   fem::Options o;
   o.degree = c.fem.degree;
   MechanicsAndLosses ml = first;
+  Case at = c; // the case the current heat was evaluated at
   AitkenRelaxation relax(t.aitken);
+  bool with_clearance = false; // two phases, as the networks (pipeline.cpp run_bearing_network)
   std::vector<double> x, watched_prev; // coupling temperatures (inner ring, balls, outer ring); watched values
   std::shared_ptr<fem::Solution> solution;
   for (int it = 1;; ++it) {
@@ -186,6 +187,7 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
     read_probes(c, *solution, run);
     FemIteration step;
     step.power_W = ml.losses.total_W;
+    step.with_clearance = with_clearance;
     step.inner_ring_K = solution->bodies.at("inner_ring").mean_K;
     step.balls_K = solution->bodies.at("balls").mean_K;
     step.outer_ring_K = solution->bodies.at("outer_ring").mean_K;
@@ -197,21 +199,33 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
     run.iterations.push_back(step);
     run.solve_s += solution->setup_s + solution->assemble_s + solution->solve_s;
     watched_prev = std::move(watched);
-    if (!t.coupling || (it > 1 && step.max_change_K < t.coupling_tolerance_K)) break;
+    const bool converged = it > 1 && step.max_change_K < t.coupling_tolerance_K;
+    if (!t.coupling || (converged && (with_clearance || !t.thermal_clearance))) break;
     if (it == t.coupling_max_iterations)
       throw SolverError("fem: the rig's thermo-mechanical coupling did not converge in " + std::to_string(it) +
                         " iterations (last change " + std::to_string(step.max_change_K) + " K at " +
                         std::to_string(step.power_W) + " W)");
     const std::vector<double> mapped = {step.inner_ring_K, step.balls_K, step.outer_ring_K};
-    if (x.empty())
+    if (converged) {
+      with_clearance = true;
+      relax = AitkenRelaxation(t.aitken);
+    }
+    if (x.empty() || converged)
       x = mapped;
     else
       relax.update(x, mapped);
     // P2 sec. 2.3: the losses at the mean of the balls' and rings' temperatures.
     const double T_mean = (x[0] + x[1] + x[2]) / 3.0;
-    ml = heat_source(case_at_temperatures(c, x[0], x[1], x[2], T_mean, t.initial_K));
+    at = case_at_temperatures(c, x[0], x[1], x[2], T_mean, t.initial_K, with_clearance);
+    ml = heat_source(at);
   }
   run.heat_W = ml.losses.total_W;
+  const HeatPlacement placed = place_heat(ml.losses);
+  run.energy = fem_ledger(*solution, 1.0, ml.losses,
+                          {{"inner_contacts", placed.inner_contacts_W},
+                           {"outer_contacts", placed.outer_contacts_W},
+                           {"balls", placed.elements_W}});
+  if (t.coupling) run.final_state = CoupledFinalState{at, ml};
   run.dofs = solution->dofs;
   run.cg_iterations = solution->linear_iterations;
   run.picard_iterations = solution->picard_iterations;

@@ -12,6 +12,7 @@
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/fem/gmsh_geometry.hpp"
+#include "rbsim/losses/heat_placement.hpp"
 #include "rbsim/thermal/bearing_network.hpp"
 
 namespace rbsim {
@@ -33,6 +34,20 @@ std::string temporary_mesh_path() {
   return (std::filesystem::temp_directory_path() /
           ("rbsim_fem_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".msh"))
       .string();
+}
+
+EnergyLedger fem_ledger(const fem::Solution& solution, double scale, const LossReport& losses,
+                        std::map<std::string, double> heat_in_by_body_W) {
+  EnergyLedger e;
+  e.loss_model = losses.model;
+  e.loss_model_total_W = losses.total_W;
+  e.heat_in_W = scale * (solution.heat_generated_W + solution.heat_flux_in_W);
+  for (const auto& [boundary, W] : solution.boundary_outflow_W) {
+    e.heat_out_by_sink_W[boundary] = scale * W;
+    e.heat_out_W += scale * W;
+  }
+  e.heat_in_by_body_W = std::move(heat_in_by_body_W);
+  return e;
 }
 
 void read_probes(const Case& c, const fem::Solution& solution, FemRun& run) {
@@ -94,11 +109,12 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   fem::Problem pb;
   pb.materials["shaft"] = {k_ring, 0.0, {}};
   pb.materials["outer_ring"] = {k_ring, 0.0, {}};
-  // Needle-needle sliding heats the needles themselves (not located at a raceway contact).
-  const auto nn = ml.losses.by_source_W.find("needle_needle_sliding");
-  const double needle_heat = nn != ml.losses.by_source_W.end() ? nn->second : 0.0;
-  pb.materials["needles"] = {k_needle, needle_heat * per / section.mesh.body_measure("needles"), {}};
-  run.heat_W = needle_heat;
+  // The loss model's heat where it places it (heat_placement.hpp): the heat generated in the needles (needle-needle
+  // sliding, cage) in the needle bodies, each contact's heat in its film body.
+  const HeatPlacement heat = place_heat(ml.losses);
+  pb.materials["needles"] = {k_needle, heat.elements_W * per / section.mesh.body_measure("needles"), {}};
+  run.heat_W = heat.elements_W;
+  run.energy.heat_in_by_body_W["needles"] = heat.elements_W;
   const double k_steel = 2.0 / (1.0 / k_ring + 1.0 / k_needle);
   for (int j = 0; j < Z; ++j) {
     const ElementReport& e = ml.state.elements[j];
@@ -109,11 +125,11 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
       // contact is an oil gap of t; without film, steel.
       const double h_film = k.loaded && k.film_conductance_W_per_m2K > 0.0 ? k.film_conductance_W_per_m2K : k_oil / t;
       const double k_film = fc.film ? h_film * t : k_steel;
-      const double W = j < static_cast<int>(ml.losses.element_inner_W.size())
-                           ? (inner ? ml.losses.element_inner_W[j] : ml.losses.element_outer_W[j])
-                           : 0.0;
+      const std::vector<double>& per_element = inner ? heat.inner_per_element_W : heat.outer_per_element_W;
+      const double W = j < static_cast<int>(per_element.size()) ? per_element[j] : 0.0;
       pb.materials[name] = {k_film, W * per / section.mesh.body_measure(name), {}};
       run.heat_W += W;
+      run.energy.heat_in_by_body_W[inner ? "inner_contacts" : "outer_contacts"] += W;
     }
   }
   // Boundaries: oil on the wetted surfaces (P0 eq. 20 or P1 eq. 15-17 as the network), air and radiation outside.
@@ -145,6 +161,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   run.picard_iterations = solution->picard_iterations;
   run.solve_s = solution->setup_s + solution->assemble_s + solution->solve_s;
   run.energy_imbalance_relative = solution->energy_imbalance_relative;
+  run.energy = fem_ledger(*solution, 1.0 / per, ml.losses, std::move(run.energy.heat_in_by_body_W));
   for (const char* b : {"shaft", "needles", "outer_ring"}) run.bodies[b] = solution->bodies.at(b);
   fem::RangeStats films{1e300, -1e300, 0.0};
   double film_measure = 0.0;

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/coupling/coupling.hpp"
 #include "rbsim/fem/heat_problem.hpp"
+#include "rbsim/model/case.hpp"
+#include "rbsim/model/energy_ledger.hpp"
 
 namespace rbsim {
 
@@ -22,6 +24,9 @@ struct FemIteration {
   double max_change_K = 0.0; ///< largest change of a body mean or probe from the previous step
   double inner_ring_K = 0.0, balls_K = 0.0, outer_ring_K = 0.0; ///< body means (the losses' temperatures)
   std::vector<double> probes_K;                                 ///< in the order of FemRun::probe_names
+  /// False in the first phase (viscosity feedback only, P2's iteration); true once the thermal clearance change
+  /// (thermally induced preload) is in.
+  bool with_clearance = false;
 };
 
 struct FemRun {
@@ -40,6 +45,8 @@ struct FemRun {
   std::vector<double> probes_K;
   std::vector<FemIteration> iterations; ///< rig: the steady fixed point, one entry per FEM solve
   std::vector<std::string> warnings;
+  EnergyLedger energy;                          ///< the bearing's (the section's scaled by the needle length)
+  std::optional<CoupledFinalState> final_state; ///< rig with coupling: where the loop ended
 };
 
 /// The field at the case's operating point with the heat of `ml` (per contact); model "rig" runs `run_fem_rig`.
@@ -54,6 +61,11 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first);
 /// Checks of a case's [fem] that need the model's layout but no mesh (run by the case loader): the rig's blocks, its
 /// probes inside them, every [fem.boundary] name one the model can have (InputError naming the key).
 void check_fem_case(const Case& c);
+
+/// The ledger of a solved field: its sources and boundary outflows times `scale` (a section's length), against the
+/// loss model's total.
+EnergyLedger fem_ledger(const fem::Solution& solution, double scale, const LossReport& losses,
+                        std::map<std::string, double> heat_in_by_body_W);
 
 /// A fresh path for a Gmsh file of this process (parallel sweeps must not share one).
 std::string temporary_mesh_path();

@@ -1,9 +1,12 @@
 #include "rbsim/app/pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/coupling/relaxation.hpp"
+#include "rbsim/losses/heat_placement.hpp"
 #include "rbsim/losses/losses.hpp"
 
 #include <cmath>
@@ -60,6 +63,21 @@ Results run_case(const Case& input) {
     }
   }
   if (wants("fem")) r.fem = run_fem(c, heat_source(c));
+  // A coupled stage ended at other temperatures than the case's: report the mechanics and losses there.
+  const std::optional<CoupledFinalState>& final_state = r.fem && r.fem->final_state ? r.fem->final_state
+                                                        : r.thermal                 ? r.thermal->final_state
+                                                                                    : std::nullopt;
+  if (final_state && r.quasi_static) {
+    r.initial_quasi_static = std::move(r.quasi_static);
+    r.initial_losses = std::move(r.losses);
+    r.quasi_static = final_state->source.state;
+    r.losses.clear();
+    const Case& hot = final_state->hot;
+    const LossContext ctx{hot.bearing, hot.lubricant, hot.operating, *r.quasi_static, hot.losses};
+    for (const LossReport& start : r.initial_losses)
+      r.losses.push_back(start.model == final_state->source.losses.model ? final_state->source.losses
+                                                                         : evaluate_losses(start.model, ctx));
+  }
   return r;
 }
 
@@ -71,14 +89,22 @@ MechanicsAndLosses heat_source(const Case& c) {
   return out;
 }
 
-void raceway_heat(const LossReport& losses, double* Hi, double* He) {
-  double inner = 0.0, outer = 0.0;
-  for (double w : losses.element_inner_W) inner += w;
-  for (double w : losses.element_outer_W) outer += w;
-  const double located = inner + outer;
-  *Hi = located > 0.0 ? inner * losses.total_W / located : 0.5 * losses.total_W;
-  *He = located > 0.0 ? outer * losses.total_W / located : 0.5 * losses.total_W;
+namespace {
+
+/// The ledger of a network at temperatures T with the heat of `losses` in its nodes.
+EnergyLedger network_ledger(const ThermalNetwork& net, const std::vector<double>& T, const LossReport& losses) {
+  const NetworkHeatFlows f = heat_flows(net, T);
+  EnergyLedger e;
+  e.loss_model = losses.model;
+  e.loss_model_total_W = losses.total_W;
+  e.heat_in_W = f.sources_W;
+  e.heat_out_W = f.to_fixed_W;
+  e.heat_out_by_sink_W = f.to_fixed_by_link_W;
+  e.heat_in_by_body_W = f.source_by_node_W;
+  return e;
 }
+
+} // namespace
 
 namespace {
 double relative_rpm(const Case& c) {
@@ -108,7 +134,10 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
   in.ambient_K = t.ambient_K;
   in.penetration_rate =
       t.penetration_from_fit ? p1_penetration_rate(relative_rpm(c), t.oil_flow_m3_per_s * 60000.0) : t.penetration_rate;
-  raceway_heat(losses, &in.inner_heat_W, &in.outer_heat_W);
+  const HeatPlacement heat = place_heat(losses);
+  in.inner_heat_W = heat.inner_contacts_W;
+  in.outer_heat_W = heat.outer_contacts_W;
+  in.elements_heat_W = heat.elements_W;
   if (penetration_rate != nullptr) *penetration_rate = in.penetration_rate;
   return p1_network(in);
 }
@@ -137,58 +166,58 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   out.transient = false;
   using N = BearingNodes;
   MechanicsAndLosses ml{solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options), first_losses};
-  std::vector<double> x, r_prev;
-  double omega = 1.0;
+  Case at = c; // the case the current heat was evaluated at
+  std::vector<double> x;
+  AitkenRelaxation relax(t.aitken);
+  // Two phases: the viscosity's feedback first, then with the thermal clearance change from that state. A first
+  // network solve on the cold losses can be hundreds of kelvin off; the clearance (a rigid preload) evaluated there
+  // would start the loop in a runaway the converged state does not have.
+  bool with_clearance = false;
   std::vector<std::string> warnings;
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
     BearingNetworkInputs in = bearing_network_inputs(c);
-    raceway_heat(ml.losses, &in.inner_heat_W, &in.outer_heat_W);
+    const HeatPlacement heat = place_heat(ml.losses);
+    in.inner_heat_W = heat.inner_contacts_W;
+    in.outer_heat_W = heat.outer_contacts_W;
+    in.elements_heat_W = heat.elements_W;
     net = bearing_network(c.bearing, ml.state, in, &warnings);
     const SteadyResult s = solve_steady(net);
     out.energy_imbalance_relative = s.energy_imbalance_relative;
-    double change = 0.0;
-    std::vector<double> r(s.T_K.size(), 0.0);
-    if (!x.empty())
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        r[i] = s.T_K[i] - x[i];
-        change = std::max(change, std::abs(r[i]));
-      }
-    out.coupling.push_back({static_cast<double>(it), ml.losses.total_W, x.empty() ? 0.0 : change,
-                            c.bearing.radial_clearance_m, c.operating.lubricant_temperature_K - 273.15});
-    const bool converged = !x.empty() && change < t.coupling_tolerance_K;
-    if (x.empty() || !t.aitken || r_prev.empty()) {
-      x = s.T_K;
-    } else {
-      double num = 0.0, den = 0.0;
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        num += r_prev[i] * (r[i] - r_prev[i]);
-        den += (r[i] - r_prev[i]) * (r[i] - r_prev[i]);
-      }
-      if (den > 0.0) omega = std::clamp(-omega * num / den, 0.05, 1.5);
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] += omega * r[i];
-    }
-    if (!x.empty() && change > 0.0) r_prev = r;
-    if (!t.coupling || converged) {
+    const double change = x.empty() ? 0.0 : relax.update(x, s.T_K);
+    if (x.empty()) x = s.T_K;
+    out.coupling.push_back({static_cast<double>(it), ml.losses.total_W, change, at.bearing.radial_clearance_m,
+                            at.operating.lubricant_temperature_K - 273.15});
+    const bool converged = it > 1 && change < t.coupling_tolerance_K;
+    if (!t.coupling || (converged && (with_clearance || !t.thermal_clearance))) {
       x = s.T_K;
       break;
+    }
+    if (converged) {
+      with_clearance = true;
+      x = s.T_K;
+      relax = AitkenRelaxation(t.aitken);
     }
     if (it == t.coupling_max_iterations)
       throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
                         " iterations (last temperature change " + std::to_string(change) + " K)");
     const double T_mean = (x[N::inner_ring] + x[N::elements] + x[N::outer_ring]) / 3.0;
-    const Case hot = case_at_temperatures(c, x[N::inner_ring], x[N::elements], x[N::outer_ring], T_mean, t.initial_K);
-    ml = heat_source(hot);
-    out.coupling.back().clearance_m = hot.bearing.radial_clearance_m;
+    at = case_at_temperatures(c, x[N::inner_ring], x[N::elements], x[N::outer_ring], T_mean, t.initial_K,
+                              with_clearance);
+    ml = heat_source(at);
   }
   for (const ThermalNode& node : net.nodes()) out.names.push_back(node.name);
   out.times_s.push_back(0.0);
   std::vector<double> row;
   for (double T : x) row.push_back(T - 273.15);
   out.T_degC.push_back(row);
-  out.oil_heat_W.push_back(0.0);
+  out.energy = network_ledger(net, x, ml.losses);
+  const NetworkHeatFlows flows = heat_flows(net, x);
+  const auto oil = flows.to_fixed_by_node_W.find("oil");
+  out.oil_heat_W.push_back(oil != flows.to_fixed_by_node_W.end() ? oil->second : 0.0);
   out.inner_heat_W = 2.0 * net.nodes()[N::inner_ring].source_W;
   out.outer_heat_W = 2.0 * net.nodes()[N::outer_ring].source_W;
+  if (t.coupling) out.final_state = CoupledFinalState{at, ml};
   std::sort(warnings.begin(), warnings.end());
   warnings.erase(std::unique(warnings.begin(), warnings.end()), warnings.end());
   out.warnings = std::move(warnings);
@@ -210,13 +239,19 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
       c.lubricant.density_kg_per_m3(t.initial_K) * c.lubricant.specific_heat_J_per_kgK * t.oil_flow_m3_per_s;
   using N = P1Nodes;
   // Coupling: mechanics and losses at the current ring, ball and oil-inlet temperatures.
-  const auto recouple = [&](double time, const std::vector<double>& T, ThermalNetwork& network, double change) {
-    const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K);
-    const MechanicsAndLosses ml = heat_source(hot);
-    double Hi = 0.0, He = 0.0;
-    raceway_heat(ml.losses, &Hi, &He);
-    set_p1_heat(network, Hi, He);
+  const auto recouple = [&](double time, const std::vector<double>& T, ThermalNetwork& network, double change,
+                            bool with_clearance) {
+    const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K,
+                                          with_clearance);
+    MechanicsAndLosses ml = heat_source(hot);
+    const HeatPlacement heat = place_heat(ml.losses);
+    set_p1_heat(network, heat.inner_contacts_W, heat.outer_contacts_W, heat.elements_W);
     out.coupling.push_back({time, ml.losses.total_W, change, hot.bearing.radial_clearance_m, T[N::tank] - 273.15});
+    out.final_state = CoupledFinalState{hot, std::move(ml)};
+  };
+  // The heat the network's sources hold at each recorded time.
+  const auto ledger = [&](const ThermalNetwork& network, const std::vector<double>& T) {
+    out.energy = network_ledger(network, T, out.final_state ? out.final_state->source.losses : losses);
   };
   const auto record = [&](double time, const std::vector<double>& T) {
     out.times_s.push_back(time);
@@ -231,43 +266,38 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   if (!t.transient) {
     SteadyResult s = solve_steady(net);
     if (t.coupling) {
-      // Fixed point with Irons-Tuck (Aitken) relaxation on the node temperatures.
-      std::vector<double> x = s.T_K, r_prev;
-      double omega = 1.0;
+      // Fixed point with Irons-Tuck (Aitken) relaxation on the node temperatures; the viscosity's feedback first,
+      // then with the thermal clearance change (as the bearing network, run_bearing_network).
+      std::vector<double> x = s.T_K;
+      AitkenRelaxation relax(t.aitken);
+      bool with_clearance = false;
       for (int it = 1; it <= t.coupling_max_iterations; ++it) {
-        recouple(it, x, net, 0.0);
+        recouple(it, x, net, 0.0, with_clearance);
         s = solve_steady(net);
-        std::vector<double> r(x.size());
-        double change = 0.0;
-        for (std::size_t i = 0; i < x.size(); ++i) {
-          r[i] = s.T_K[i] - x[i];
-          change = std::max(change, std::abs(r[i]));
-        }
+        std::vector<double> next = x;
+        const double change = relax.update(next, s.T_K);
         out.coupling.back().max_change_K = change;
-        if (change < t.coupling_tolerance_K) {
+        const bool converged = change < t.coupling_tolerance_K;
+        if (converged && (with_clearance || !t.thermal_clearance)) {
           x = s.T_K;
           break;
         }
         if (it == t.coupling_max_iterations)
           throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
                             " iterations (last temperature change " + std::to_string(change) + " K)");
-        if (!r_prev.empty()) {
-          double num = 0.0, den = 0.0;
-          for (std::size_t i = 0; i < r.size(); ++i) {
-            const double dr = r[i] - r_prev[i];
-            num += r_prev[i] * dr;
-            den += dr * dr;
-          }
-          if (den > 0.0 && t.aitken) omega = std::clamp(-omega * num / den, 0.05, 1.5);
+        if (converged) {
+          with_clearance = true;
+          relax = AitkenRelaxation(t.aitken);
+          next = s.T_K;
         }
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] += omega * r[i];
-        r_prev = std::move(r);
+        x = std::move(next);
       }
       s.T_K = x;
       s.energy_imbalance_relative = solve_steady(net).energy_imbalance_relative;
     }
     out.energy_imbalance_relative = s.energy_imbalance_relative;
     record(0.0, s.T_K);
+    ledger(net, s.T_K);
     return out;
   }
   std::vector<double> times;
@@ -278,29 +308,30 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   o.rk4_step_s = t.rk4_step_s;
   if (t.coupling)
     o.update = [&](double time, const std::vector<double>& T, ThermalNetwork& network) {
-      recouple(time, T, network, 0.0);
+      recouple(time, T, network, 0.0, t.thermal_clearance);
     };
   std::vector<double> T0(net.size(), t.initial_K);
   T0[N::ambient] = t.ambient_K;
   // The integrator works on its own copy of the network; `net` mirrors its heat for the oil-outlet report.
   TransientOptions recorded = o;
-  std::vector<double> inner_heat, outer_heat;
+  std::vector<std::array<double, 3>> heat; // inner ring, balls, outer ring sources after each update
   if (o.update)
     recorded.update = [&](double time, const std::vector<double>& T, ThermalNetwork& network) {
       o.update(time, T, network);
-      inner_heat.push_back(network.nodes()[N::inner_ring].source_W);
-      outer_heat.push_back(network.nodes()[N::outer_ring].source_W);
+      heat.push_back({network.nodes()[N::inner_ring].source_W, network.nodes()[N::balls].source_W,
+                      network.nodes()[N::outer_ring].source_W});
     };
   const TransientResult tr = solve_transient(net, T0, times, recorded);
   out.steps = tr.steps;
   for (std::size_t k = 0; k < tr.times_s.size(); ++k) {
-    if (k < inner_heat.size()) {
-      net.nodes()[N::inner_ring].source_W = inner_heat[k];
-      net.nodes()[N::outer_ring].source_W = outer_heat[k];
-      net.nodes()[N::balls].source_W = inner_heat[k] + outer_heat[k];
+    if (k < heat.size()) {
+      net.nodes()[N::inner_ring].source_W = heat[k][0];
+      net.nodes()[N::balls].source_W = heat[k][1];
+      net.nodes()[N::outer_ring].source_W = heat[k][2];
     }
     record(tr.times_s[k], tr.T_K[k]);
   }
+  ledger(net, tr.T_K.back());
   return out;
 }
 

@@ -4,12 +4,13 @@
 #include <vector>
 
 #include "rbsim/app/ball_dynamics_run.hpp"
-#include "rbsim/app/case.hpp"
 #include "rbsim/app/dynamics_run.hpp"
 #include "rbsim/app/fem_run.hpp"
 #include "rbsim/app/slip_run.hpp"
 #include "rbsim/coupling/coupling.hpp"
 #include "rbsim/losses/loss_report.hpp"
+#include "rbsim/model/case.hpp"
+#include "rbsim/model/energy_ledger.hpp"
 #include "rbsim/thermal/bearing_network.hpp"
 #include "rbsim/thermal/network.hpp"
 #include "rbsim/thermal/p1_network.hpp"
@@ -26,10 +27,12 @@ struct ThermalRunResult {
   double inner_heat_W = 0.0, outer_heat_W = 0.0; ///< H_i, H_e fed to the network
   bool transient = true;
   long steps = 0;
-  double energy_imbalance_relative = 0.0;      ///< steady runs
-  std::vector<CouplingIteration> coupling;     ///< each re-evaluation of mechanics and losses (coupled runs)
-  std::vector<std::string> warnings;           ///< correlations used outside their validity range
-  std::optional<P1Resistances> p1_resistances; ///< p1_oil_circuit: the resistances used
+  double energy_imbalance_relative = 0.0;       ///< steady runs
+  std::vector<CouplingIteration> coupling;      ///< each re-evaluation of mechanics and losses (coupled runs)
+  std::vector<std::string> warnings;            ///< correlations used outside their validity range
+  std::optional<P1Resistances> p1_resistances;  ///< p1_oil_circuit: the resistances used
+  EnergyLedger energy;                          ///< at the last output time
+  std::optional<CoupledFinalState> final_state; ///< coupled runs: where the loop ended
 };
 
 struct Results {
@@ -42,6 +45,10 @@ struct Results {
   std::optional<DynamicsRun> dynamics;          ///< analysis "dynamics", needle bearings: the window and its averages
   std::optional<BallDynamicsRun> ball_dynamics; ///< analysis "dynamics", ball bearings with a cage
   std::optional<FemRun> fem;                    ///< analysis "fem": the bearing's temperature field
+  /// Coupled runs: the quasi-static state and losses at the case's own temperatures (the coupling's start);
+  /// `quasi_static` and `losses` then hold those at the final temperatures.
+  std::optional<QuasiStaticResult> initial_quasi_static;
+  std::vector<LossReport> initial_losses;
 };
 
 /// P1's network for a case: resistances (given, or from the rig geometry at the initial temperature), capacities
@@ -55,10 +62,6 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 /// state with the losses of `[thermal] heat_model`, or with heat_model = "dynamics" the window average of the
 /// dynamics (P0's four sources, or Harris's six components on the ball-bearing dynamics).
 MechanicsAndLosses heat_source(const Case& c);
-
-/// The heat of the inner (H_i) and outer (H_e) raceways, as P1 splits it: heat not located at a contact (cage, drag,
-/// viscous) is shared in proportion to the contact heats (equally when there are none).
-void raceway_heat(const LossReport& losses, double* Hi, double* He);
 
 /// The generic bearing network's settings for a case ([thermal] with network = "bearing"): speeds, width and the oil's
 /// properties at its temperature (the heat is set by the caller). Shared by the network and the FEM.

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "rbsim/app/case.hpp"
+#include "rbsim/model/case.hpp"
 #include "rbsim/slip/crb_slip.hpp"
 
 namespace rbsim {

@@ -4,6 +4,7 @@
 
 #include "rbsim/core/errors.hpp"
 #include "rbsim/losses/losses.hpp"
+#include "rbsim/mechanics/ball_bearing.hpp"
 
 namespace rbsim {
 
@@ -13,11 +14,19 @@ double thermal_clearance_reduction_m(const BearingGeometry& g, double dTi, doubl
   return si * dTi * Di + 2.0 * sb * dTb * D - si * dTe * De;
 }
 
-Case case_at_temperatures(const Case& base, double Ti, double Tb, double Te, double T_oil, double T_asm) {
+Case case_at_temperatures(const Case& base, double Ti, double Tb, double Te, double T_oil, double T_asm,
+                          bool thermal_clearance) {
   Case c = base;
   c.operating.lubricant_temperature_K = T_oil;
-  const double dI = thermal_clearance_reduction_m(c.bearing, Ti - T_asm, Tb - T_asm, Te - T_asm);
-  if (c.bearing.type != BearingType::angular_contact_ball) c.bearing.radial_clearance_m -= dI;
+  const double dI =
+      thermal_clearance ? thermal_clearance_reduction_m(c.bearing, Ti - T_asm, Tb - T_asm, Te - T_asm) : 0.0;
+  // A rigid preload holds the rows' axial positions as assembled: its interference is found once on the case's own
+  // geometry, and the thermal clearance change then raises or lowers the preload (thermally induced preload).
+  if (c.bearing.preload.kind == PreloadKind::rigid_force && is_ball(c.bearing.type)) {
+    c.bearing.preload.displacement_m = rigid_preload_displacement_m(base.bearing, T_asm, base.options);
+    c.bearing.preload.kind = PreloadKind::rigid_displacement;
+  }
+  c.bearing.radial_clearance_m -= dI;
   try {
     check_assembly(c.bearing, c.options);
   } catch (const InputError&) {

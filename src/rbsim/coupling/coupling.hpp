@@ -4,9 +4,9 @@
 // inside them.
 #include <vector>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/losses/loss_report.hpp"
 #include "rbsim/mechanics/quasi_static.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 
@@ -22,10 +22,12 @@ struct CouplingIteration {
 /// dI = sigma_i dT_i D_i + 2 sigma_b dT_b D - sigma_e dT_e D_e, temperatures relative to the assembly temperature.
 double thermal_clearance_reduction_m(const BearingGeometry& g, double dT_inner_K, double dT_balls_K, double dT_outer_K);
 
-/// The case at the given node temperatures: lubricant at the oil-inlet temperature, clearance reduced by dI.
-/// Throws ModelError (with the temperatures) if the clearance closes beyond what the bearing can take.
+/// The case at the given node temperatures: lubricant at the oil-inlet temperature, clearance reduced by dI (unless
+/// `thermal_clearance` is false: the viscosity's feedback alone). A rigid preload given as a force becomes the
+/// interference found on the base case, held (thermally induced preload). Throws ModelError (with the
+/// temperatures) if the clearance closes beyond what the bearing can take.
 Case case_at_temperatures(const Case& base, double T_inner_K, double T_balls_K, double T_outer_K, double T_oil_K,
-                          double T_assembly_K);
+                          double T_assembly_K, bool thermal_clearance = true);
 
 /// The loss model whose heat feeds the thermal network: [thermal] heat_model, else the first [losses] model.
 std::string heat_model_name(const Case& c);
@@ -36,5 +38,12 @@ struct MechanicsAndLosses {
   LossReport losses;
 };
 MechanicsAndLosses mechanics_and_losses(const Case& c);
+
+/// Where a coupling loop ended: the case at the final temperatures and the mechanics and heat evaluated on it (the
+/// heat the stage's final temperatures were solved with). Results report this state, not the start.
+struct CoupledFinalState {
+  Case hot;
+  MechanicsAndLosses source;
+};
 
 } // namespace rbsim

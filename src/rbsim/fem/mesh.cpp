@@ -181,6 +181,26 @@ void Mesh::assign_body(const std::string& name, const std::function<bool(const P
     it = used.count(it->second) ? std::next(it) : impl_->body_ids.erase(it);
 }
 
+namespace {
+/// Volume swept by a straight-edged quadrilateral (r, z) about the axis: 2 pi times its first moment about the axis,
+/// int r dA, exact by the polygon formula (Pappus). Equal to the solver's Gauss quadrature of 2 pi r over the bilinear
+/// cell, so that a source density of power / volume integrates to the power to round-off.
+template <class Cell> double revolved_volume(const Cell& cell) {
+  if constexpr (Cell::AccessorType::dimension != 2) {
+    return cell->measure();
+  } else {
+    constexpr unsigned polygon[4] = {0, 1, 3, 2}; // deal.II's lexicographic vertex numbering, walked round
+    double moment = 0.0;
+    for (unsigned k = 0; k < 4; ++k) {
+      const auto& a = cell->vertex(polygon[k]);
+      const auto& b = cell->vertex(polygon[(k + 1) % 4]);
+      moment += (a[0] + b[0]) * (a[0] * b[1] - b[0] * a[1]);
+    }
+    return 2.0 * constants::pi * std::abs(moment) / 6.0;
+  }
+}
+} // namespace
+
 double Mesh::body_measure(const std::string& name) const {
   const auto it = impl_->body_ids.find(name);
   if (it == impl_->body_ids.end()) throw InputError("fem.bodies", "the mesh has no body \"" + name + "\"");
@@ -188,8 +208,7 @@ double Mesh::body_measure(const std::string& name) const {
   const auto add = [&](auto& tria) {
     for (const auto& cell : tria.active_cell_iterators())
       if (static_cast<int>(cell->material_id()) == it->second)
-        sum += cell->measure() *
-               (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * cell->center()[0] : 1.0);
+        sum += impl_->geometry == Geometry::axisymmetric ? revolved_volume(cell) : cell->measure();
   };
   if (impl_->tria2) add(*impl_->tria2);
   if (impl_->tria3) add(*impl_->tria3);

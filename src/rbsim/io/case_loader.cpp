@@ -394,6 +394,7 @@ ThermalOptions read_thermal(TableReader& t) {
       t.choice("method", {"cvode", "rk4"}, "cvode") == "cvode" ? TransientMethod::cvode_bdf : TransientMethod::rk4;
   o.coupling = t.boolean_or("coupling", false);
   o.aitken = t.choice("coupling_acceleration", {"aitken", "none"}, "aitken") == "aitken";
+  o.thermal_clearance = t.boolean_or("thermal_clearance", true);
   o.coupling_tolerance_K = t.quantity_or("coupling_tolerance", d::temperature, o.coupling_tolerance_K);
   TableReader::require_positive(t.key_path("coupling_tolerance"), o.coupling_tolerance_K,
                                 t.shown("coupling_tolerance"));

@@ -4,7 +4,7 @@
 
 #include <toml++/toml.h>
 
-#include "rbsim/app/case.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

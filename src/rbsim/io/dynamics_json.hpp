@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/dynamics/stiff_integrator.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

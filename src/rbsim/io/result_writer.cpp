@@ -124,6 +124,16 @@ static std::string stiffness_csv(const QuasiStaticResult& q) {
   return os.str();
 }
 
+static nlohmann::json energy_json(const EnergyLedger& e) {
+  return {{"loss_model", e.loss_model},
+          {"loss_model_total_W", e.loss_model_total_W},
+          {"heat_in_W", e.heat_in_W},
+          {"heat_out_W", e.heat_out_W},
+          {"stored_W", e.stored_W()},
+          {"heat_in_by_body_W", e.heat_in_by_body_W},
+          {"heat_out_by_sink_W", e.heat_out_by_sink_W}};
+}
+
 nlohmann::json summary_json(const Case& c, const Results& r) {
   nlohmann::json j;
   j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
@@ -142,6 +152,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                                {"tilt_y_rad", q.tilt_y_rad},
                                {"tilt_z_rad", q.tilt_z_rad}};
     if (c.bearing.rows() == 2) qs["preload_displacement_m"] = q.preload_displacement_m;
+    if (!q.row_axial_load_N.empty()) qs["preload_N"] = q.row_axial_load_N;
     qs["solution_path"] = q.solution_path;
     qs["stiffness_order"] = stiffness_order_names();
     qs["stiffness_matrix"] = stiffness_rows(q);
@@ -224,6 +235,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
       th["integrator_steps"] = t.steps;
     else
       th["energy_imbalance_relative"] = t.energy_imbalance_relative;
+    th["energy"] = energy_json(t.energy);
     j["thermal"] = std::move(th);
     if (!t.coupling.empty()) {
       nlohmann::json its = nlohmann::json::array();
@@ -235,6 +247,15 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                        {"oil_temperature_degC", k.oil_temperature_degC}});
       j["coupling"] = {{"iterations", std::move(its)}};
     }
+  }
+  if (r.initial_quasi_static && !r.initial_losses.empty()) {
+    // The coupling's start: the case at its own temperatures.
+    const QuasiStaticResult& q0 = *r.initial_quasi_static;
+    nlohmann::json initial = {{"losses", loss_json(r.initial_losses.front())},
+                              {"max_inner_load_N", q0.max_inner_load_N},
+                              {"max_outer_load_N", q0.max_outer_load_N}};
+    if (!q0.row_axial_load_N.empty()) initial["preload_N"] = q0.row_axial_load_N;
+    j["coupling"]["initial"] = std::move(initial);
   }
   if (!r.losses.empty()) {
     nlohmann::json l = loss_json(r.losses.front());
@@ -300,6 +321,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                 {"mesh_s", f.mesh_s},
                 {"solve_s", f.solve_s},
                 {"energy_imbalance_relative", f.energy_imbalance_relative},
+                {"energy", energy_json(f.energy)},
                 {"bodies", bodies},
                 {"surfaces", surfaces}};
     if (f.model != "rig") {
@@ -322,6 +344,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
         steps.push_back({{"iteration", k + 1},
                          {"power_W", it.power_W},
                          {"max_change_K", it.max_change_K},
+                         {"thermal_clearance", it.with_clearance},
                          {"inner_ring_mean_degC", it.inner_ring_K - 273.15},
                          {"balls_mean_degC", it.balls_K - 273.15},
                          {"outer_ring_mean_degC", it.outer_ring_K - 273.15},

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rbsim/app/case.hpp"
 #include "rbsim/app/pipeline.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Reads the [slip] section of a case file (docs/case-file.md).
-#include "rbsim/app/case.hpp"
 #include "rbsim/core/table_reader.hpp"
+#include "rbsim/model/case.hpp"
 
 namespace rbsim {
 

@@ -8,6 +8,7 @@
 #include "rbsim/core/elliptic.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/losses/local_models.hpp"
+#include "rbsim/slip/cage_friction.hpp"
 
 namespace rbsim {
 
@@ -118,26 +119,23 @@ LossReport harris_six_losses(const LossContext& c) {
       const Surface ring = inner ? Surface::inner_raceway : Surface::outer_raceway;
       for (const auto& [source, P] :
            {std::pair{"elastic_hysteresis", P_h}, std::pair{"differential_sliding", P_d}, std::pair{"spin", P_s}}) {
-        r.add(source, ring, 0.5 * P);
-        r.add(source, Surface::rolling_elements, 0.5 * P);
+        r.add(source, ring, P); // at the contact: the thermal stages share it with the ball (heat_placement.hpp)
         (inner ? r.element_inner_W : r.element_outer_W)[j] += P;
       }
     }
   }
-  // 5. Cage-land friction, short journal (Petrov): F = pi eta w d_l^2 |omega_c - omega_land| / (2 c_d), with c_d the
-  //    diametral land clearance; torque F d_l/2.
+  // 5. Cage-land friction, short journal (Petrov, slip/cage_friction.hpp) with the radial land clearance; torque
+  //    F d_l/2. The film sits on the guiding ring's land: booked to that raceway, as P1 books all heat to H_i and H_e.
   double cage_torque = 0.0;
   if (g.cage.guidance == CageGuidance::outer_ring || g.cage.guidance == CageGuidance::inner_ring) {
     const double land_speed =
         g.cage.guidance == CageGuidance::outer_ring ? c.operating.outer_speed_rad_s : c.operating.inner_speed_rad_s;
-    const double slip = std::abs(cage_speed - land_speed);
     const double dl = g.cage.land_diameter_m;
-    const double F = constants::pi * c.lubricant.dynamic_viscosity_Pa_s(T) * g.cage.land_width_m * dl * dl * slip /
-                     (2.0 * g.cage.land_clearance_m);
+    const double F = std::abs(cage_land_friction_N(c.lubricant.dynamic_viscosity_Pa_s(T), g.cage.land_width_m, dl,
+                                                   0.5 * g.cage.land_clearance_m, cage_speed, land_speed));
     cage_torque = F * 0.5 * dl;
-    r.add("cage_land", Surface::cage, 0.5 * F * 0.5 * dl * slip);
     r.add("cage_land", g.cage.guidance == CageGuidance::outer_ring ? Surface::outer_raceway : Surface::inner_raceway,
-          0.5 * F * 0.5 * dl * slip);
+          cage_torque * std::abs(cage_speed - land_speed));
   }
   // 4. Ball-cage pocket friction: the balls push the cage against its land torque, P_c = M_cage/(Z d_m/2) per ball;
   //    sliding at the ball surface D/2 |omega_ball|.

@@ -69,7 +69,7 @@ LossReport p0_needle_losses(const LossContext& c) {
   const double xi = c.options.hysteresis_coefficient;
   for (std::size_t j = 0; j < c.state.elements.size(); ++j) {
     const ElementReport& e = c.state.elements[j];
-    // Elastic hysteresis per slice: F_R u, split 1:1 between needle and ring (P0 sec. 4).
+    // Elastic hysteresis per slice: F_R u (the thermal stages split it 1:1 between needle and ring, P0 sec. 4).
     const auto hysteresis = [&](const std::vector<double>& q, double R, double u) {
       double P = 0.0;
       for (double qs : q) {
@@ -81,9 +81,8 @@ LossReport p0_needle_losses(const LossContext& c) {
     };
     const double Pi = hysteresis(e.inner_slice_loads_N, 0.5 * D * (1.0 - gamma), e.inner.entrainment_speed_m_s);
     const double Po = hysteresis(e.outer_slice_loads_N, 0.5 * D * (1.0 + gamma), e.outer.entrainment_speed_m_s);
-    r.add("elastic_hysteresis", Surface::inner_raceway, 0.5 * Pi);
-    r.add("elastic_hysteresis", Surface::rolling_elements, 0.5 * Pi + 0.5 * Po);
-    r.add("elastic_hysteresis", Surface::outer_raceway, 0.5 * Po);
+    r.add("elastic_hysteresis", Surface::inner_raceway, Pi); // at the contacts (heat_placement.hpp)
+    r.add("elastic_hysteresis", Surface::outer_raceway, Po);
     r.element_inner_W[j] += Pi;
     r.element_outer_W[j] += Po;
   }

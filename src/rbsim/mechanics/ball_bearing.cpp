@@ -178,8 +178,10 @@ public:
       inner_count_ = 1;
     } else if (g.type == BearingType::angular_contact_ball) {
       const double s = std::sin(alpha0), c = std::cos(alpha0);
+      // The nominal contact angle is the free one at assembly; a clearance change (thermal, in the coupling) moves
+      // the inner groove centre radially, as for a deep groove bearing.
       outer_ = {-ro0 * s, Rc - ro0 * c, ro0, Ko};
-      inner_[0] = {ri0 * s, Rc + ri0 * c, ri0, Ki};
+      inner_[0] = {ri0 * s, Rc + ri0 * c - 0.5 * g.radial_clearance_m, ri0, Ki};
       inner_count_ = 1;
     } else {
       // Split inner ring, three-point contact: the two inner halves form a gothic arch that touches a centred ball
@@ -840,30 +842,32 @@ void require_spring_can_carry(const BearingGeometry& g, const OperatingPoint& op
 
 } // namespace
 
+double rigid_preload_displacement_m(const BearingGeometry& g, double temperature_K, const QuasiStaticOptions& o) {
+  OperatingPoint rest;
+  rest.lubricant_temperature_K = temperature_K;
+  BearingGeometry spring = g;
+  spring.preload.kind = PreloadKind::spring_force;
+  QuasiStaticOptions rest_options = o;
+  rest_options.ring_expansion = false;
+  BallBearingModel rest_model(spring, rest, rest_options);
+  const double zero[5] = {0, 0, 0, 0, 0};
+  const std::array<bool, 5> none{};
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);
+  x0[5] = preload_offset_estimate(rest_model, g, g.preload.force_N);
+  return solve_equilibrium(rest_model, spring, zero, g.preload.force_N, none, o, x0, nullptr).ring.x[5];
+}
+
 QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& lub, const OperatingPoint& op,
                                      const QuasiStaticOptions& o) {
   QuasiStaticResult res;
   double applied[5];
   applied_load_vector(op, applied);
   BallBearingModel model(g, op, o);
-  const std::array<bool, 5> none{};
   require_spring_can_carry(g, op, applied[0]);
 
   // A rigid preload given as a force: find the interference that gives that force at rest, then hold it.
   if (g.preload.kind == PreloadKind::rigid_force) {
-    OperatingPoint rest;
-    rest.lubricant_temperature_K = op.lubricant_temperature_K;
-    BearingGeometry spring = g;
-    spring.preload.kind = PreloadKind::spring_force;
-    QuasiStaticOptions rest_options = o;
-    rest_options.ring_expansion = false;
-    BallBearingModel rest_model(spring, rest, rest_options);
-    const double zero[5] = {0, 0, 0, 0, 0};
-    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(6);
-    x0[5] = preload_offset_estimate(rest_model, g, g.preload.force_N);
-    const SolveOutcome rest_solution =
-        solve_equilibrium(rest_model, spring, zero, g.preload.force_N, none, o, x0, nullptr);
-    model.set_preload_offset(rest_solution.ring.x[5]);
+    model.set_preload_offset(rigid_preload_displacement_m(g, op.lubricant_temperature_K, o));
   } else if (g.preload.kind == PreloadKind::rigid_displacement) {
     model.set_preload_offset(g.preload.displacement_m);
   }

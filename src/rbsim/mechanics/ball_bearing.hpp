@@ -5,6 +5,9 @@
 
 namespace rbsim {
 
+/// A pair's rigid preload given as a force: the axial interference of the rows that gives that force at rest.
+double rigid_preload_displacement_m(const BearingGeometry& g, double temperature_K, const QuasiStaticOptions& o);
+
 QuasiStaticResult solve_ball_bearing(const BearingGeometry& g, const Lubricant& lub, const OperatingPoint& op,
                                      const QuasiStaticOptions& options);
 

@@ -1,5 +1,6 @@
 #include "rbsim/mechanics/quasi_static.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -62,8 +63,16 @@ QuasiStaticResult solve_quasi_static(const BearingGeometry& g, const Lubricant& 
     throw InputError("operating.axial_load",
                      "a single angular-contact ball bearing needs a positive axial load (along its contact direction) "
                      "to carry radial load or moment");
-  if (is_ball(g.type)) return solve_ball_bearing(g, lub, op, options);
-  return solve_roller_bearing(g, lub, op, options);
+  if (!is_ball(g.type)) return solve_roller_bearing(g, lub, op, options);
+  QuasiStaticResult r = solve_ball_bearing(g, lub, op, options);
+  // The axial load each row carries through its inner-ring contacts (a preloaded pair's preload at this state).
+  r.row_axial_load_N.assign(std::max(1, g.rows()), 0.0);
+  for (const ElementReport& e : r.elements) {
+    const int row = std::clamp(e.row, 0, g.rows() - 1);
+    for (const ContactReport* k : {&e.inner, &e.inner_second})
+      if (k->loaded) r.row_axial_load_N[row] += k->load_N * std::abs(std::sin(k->contact_angle_rad));
+  }
+  return r;
 }
 
 } // namespace rbsim

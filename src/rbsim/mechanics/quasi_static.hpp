@@ -103,6 +103,9 @@ struct QuasiStaticResult {
   double tilt_y_rad = 0.0;
   double tilt_z_rad = 0.0;
   double preload_displacement_m = 0.0; ///< pair: axial interference of the rows (found or given)
+  /// Balls: the axial load each row carries through its inner contacts, sum Q_i |sin alpha_i| (N); for a preloaded
+  /// pair without axial load, its preload at this state.
+  std::vector<double> row_axial_load_N;
   double load_zone_half_angle_rad = 0.0;
   double cage_speed_rad_s = 0.0;
   double inner_ring_expansion_m = 0.0;

@@ -210,7 +210,7 @@ ThermalNetwork bearing_network(const BearingGeometry& g, const QuasiStaticResult
     add_oil_convection(net, oil, g, in, warnings);
   }
   net.nodes()[N::inner_ring].source_W = 0.5 * in.inner_heat_W;
-  net.nodes()[N::elements].source_W = 0.5 * (in.inner_heat_W + in.outer_heat_W);
+  net.nodes()[N::elements].source_W = 0.5 * (in.inner_heat_W + in.outer_heat_W) + in.elements_heat_W;
   net.nodes()[N::outer_ring].source_W = 0.5 * in.outer_heat_W;
   return net;
 }

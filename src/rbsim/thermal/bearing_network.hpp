@@ -43,8 +43,9 @@ struct BearingNetworkInputs {
   bool contact_film = false; ///< EHL film conductance (P0 eq. 21) in series with each contact's conduction
   // Set by the pipeline from the case.
   double inner_speed_rad_s = 0.0, outer_speed_rad_s = 0.0;
-  double ring_width_m = 0.0; ///< bearing width for the ring conduction and wetted areas
-  double inner_heat_W = 0.0, outer_heat_W = 0.0;
+  double ring_width_m = 0.0;                     ///< bearing width for the ring conduction and wetted areas
+  double inner_heat_W = 0.0, outer_heat_W = 0.0; ///< H_i, H_e: heat at the raceway contacts, shared 1:1
+  double elements_heat_W = 0.0;                  ///< heat generated in the elements and the cage
 };
 
 /// Node indices (ambient 0, shaft 1, inner ring 2, elements 3, outer ring 4, housing 5). Without a housing, node 5

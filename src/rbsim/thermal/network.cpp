@@ -169,6 +169,33 @@ double energy_imbalance(const ThermalNetwork& net, const std::vector<double>& T)
 
 } // namespace
 
+NetworkHeatFlows heat_flows(const ThermalNetwork& net, const std::vector<double>& T) {
+  NetworkHeatFlows f;
+  const auto fixed = [&](int i) { return net.nodes()[i].fixed_T_K.has_value(); };
+  for (const ThermalNode& node : net.nodes())
+    if (!node.fixed_T_K && node.source_W != 0.0) {
+      f.sources_W += node.source_W;
+      f.source_by_node_W[node.name] += node.source_W;
+    }
+  const auto out = [&](const std::string& label, int node, double W) {
+    f.to_fixed_by_link_W[label] += W;
+    f.to_fixed_by_node_W[net.nodes()[node].name] += W;
+    f.to_fixed_W += W;
+  };
+  for (const ThermalConductance& c : net.conductances()) {
+    const double G = frozen_conductance(c, T);
+    if (fixed(c.a) && !fixed(c.b)) out(c.label, c.a, G * (T[c.b] - T[c.a]));
+    if (fixed(c.b) && !fixed(c.a)) out(c.label, c.b, G * (T[c.a] - T[c.b]));
+  }
+  // Streams: the enthalpy carried out into fixed nodes less that brought in from them (mass is conserved through the
+  // free nodes, so the reference temperature cancels).
+  for (const AdvectiveLink& l : net.advective_links()) {
+    if (fixed(l.to) && !fixed(l.from)) out(l.label, l.to, l.capacity_rate_W_per_K * T[l.from]);
+    if (fixed(l.from) && !fixed(l.to)) out(l.label, l.from, -l.capacity_rate_W_per_K * T[l.from]);
+  }
+  return f;
+}
+
 SteadyResult solve_steady(const ThermalNetwork& net, const SteadyOptions& options) {
   net.validate();
   const LinearSystem s = partition(net);

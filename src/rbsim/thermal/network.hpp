@@ -3,6 +3,7 @@
 // fixed temperature, conductances between nodes (constant or temperature dependent), heat sources, and advective
 // links (a fluid stream at capacity rate m_dot c_p carrying heat from one node into the next).
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,17 @@ struct SteadyResult {
 };
 
 SteadyResult solve_steady(const ThermalNetwork& net, const SteadyOptions& options = {});
+
+/// Where a network's heat goes at temperatures T: the sources of the free nodes, and the heat that conductances and
+/// streams carry into fixed-temperature nodes (per conductance or stream label). The two agree at a steady state.
+struct NetworkHeatFlows {
+  double sources_W = 0.0;
+  double to_fixed_W = 0.0;
+  std::map<std::string, double> source_by_node_W;
+  std::map<std::string, double> to_fixed_by_link_W;
+  std::map<std::string, double> to_fixed_by_node_W; ///< per receiving fixed node (ambient, oil)
+};
+NetworkHeatFlows heat_flows(const ThermalNetwork& net, const std::vector<double>& T_K);
 
 enum class TransientMethod { cvode_bdf, rk4 };
 

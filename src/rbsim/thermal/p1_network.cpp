@@ -27,13 +27,13 @@ ThermalNetwork p1_network(const P1NetworkInputs& in) {
   net.add_resistance(N::ambient, N::housing, R.Rh0, "Rh0");
   // Eq. 24 with Tr1 eliminated: the tank receives the heat the oil took up and loses (Tr0 - T0)/Rr0.
   net.add_resistance(N::ambient, N::tank, R.Rr0, "Rr0");
-  set_p1_heat(net, in.inner_heat_W, in.outer_heat_W);
+  set_p1_heat(net, in.inner_heat_W, in.outer_heat_W, in.elements_heat_W);
   return net;
 }
 
-void set_p1_heat(ThermalNetwork& net, double Hi, double He) {
+void set_p1_heat(ThermalNetwork& net, double Hi, double He, double elements_W) {
   net.nodes()[P1Nodes::inner_ring].source_W = 0.5 * Hi;
-  net.nodes()[P1Nodes::balls].source_W = 0.5 * (Hi + He);
+  net.nodes()[P1Nodes::balls].source_W = 0.5 * (Hi + He) + elements_W;
   net.nodes()[P1Nodes::outer_ring].source_W = 0.5 * He;
 }
 

@@ -25,6 +25,7 @@ struct P1NetworkInputs {
   double penetration_rate = 1.0; ///< delta: 1 = the "traditional" network
   double inner_heat_W = 0.0;     ///< H_i
   double outer_heat_W = 0.0;     ///< H_e
+  double elements_heat_W = 0.0;  ///< heat generated in the balls and the cage (heat_placement.hpp)
 };
 
 /// Node indices of the network built by `p1_network` (T0 ambient, Tz spindle, Ti, Tb, Te, Th housing, Tr0 tank).
@@ -35,7 +36,7 @@ struct P1Nodes {
 ThermalNetwork p1_network(const P1NetworkInputs& in);
 
 /// Sets the P1 heat sources (H_i/2 inner ring, (H_i + H_e)/2 balls, H_e/2 outer ring) on a built network.
-void set_p1_heat(ThermalNetwork& net, double inner_heat_W, double outer_heat_W);
+void set_p1_heat(ThermalNetwork& net, double inner_heat_W, double outer_heat_W, double elements_heat_W);
 
 /// P1 eq. 32 with the minus signs restored (MODELS.md P1 item 6): n in r/min, m in L/min, clamped to (0, 1];
 /// fitted for 8000-18000 r/min and 5-15 L/min.

@@ -43,6 +43,9 @@ struct ThermalOptions {
   BearingNetworkInputs bearing_network; ///< network = "bearing"
   bool coupling = false;                ///< re-evaluate mechanics and losses at the current temperatures
   bool aitken = true; ///< steady coupling: Irons-Tuck acceleration (false: plain fixed point, as P2 iterates)
+  /// Coupling: the thermal clearance change (and a rigid preload's thermally induced preload) follows the
+  /// temperatures; false: only the viscosity does (P2's iteration).
+  bool thermal_clearance = true;
   double coupling_tolerance_K = 0.01; ///< steady fixed point: stop when no node changes more than this
   int coupling_max_iterations = 50;
 };
