@@ -175,7 +175,7 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
   MechanicsAndLosses ml = first;
   Case at = c; // the case the current heat was evaluated at
   AitkenRelaxation relax(t.aitken);
-  bool with_clearance = false; // two phases, as the networks (pipeline.cpp run_bearing_network)
+  bool with_clearance = false;         // two phases, as the networks (pipeline.cpp run_bearing_network)
   std::vector<double> x, watched_prev; // coupling temperatures (inner ring, balls, outer ring); watched values
   std::shared_ptr<fem::Solution> solution;
   for (int it = 1;; ++it) {
