@@ -68,19 +68,24 @@ foreach(row IN ITEMS KnownDeviationP0Dynamics.NeedleNeedleForceWithinHalfOfTable
                      KnownDeviationP0Dynamics.MinimumFilmsWithinTenPercentOfTable2
                      KnownDeviationP0Dynamics.NetworkOnDynamicsHeatReachesTheTestTemperature
                      KnownDeviationP0Fem.TemperatureOrderingOfSection5
-                     KnownDeviationP0Fem.LoadAndSpeedSweepsOfFigures14And15
+                     KnownDeviationP0Fem.LoadSweepOfFigure14
+                     KnownDeviationP0Fem.SpeedOfFigure15
                      KnownDeviationP0Fem.OuterRacewayMaximumOnTheFull3DModel
                      KnownDeviationP0Fem.OuterRacewayMaximumOnTheSection
                      KnownDeviationP2Fem.HousingAt1000Rpm
                      KnownDeviationP2Fem.ContactPointAt1000Rpm
                      KnownDeviationP2Fem.ContactPointAt10000Rpm
-                     KnownDeviationP2Fem.PlainIterationAt500Rpm
+                     KnownDeviationP2Fem.PlainIterationStepsAt500Rpm
+                     KnownDeviationP2Fem.SecondStepPowerDropAt500Rpm
                      KnownDeviationP3.CageGuidanceEffectBelowOnePercentAtCaseA
                      KnownDeviationP3.CageSlipFallsWithOilTemperatureAtCaseA
                      KnownDeviationP3.CaseCMaximumRollerSlipAbout30Percent
                      KnownDeviationP3.NU2232HalvesMaximumRollerSlipAtCaseC
                      KnownDeviationP3.MeasuredSlipsAtCaseAWithColdOil
-                     KnownDeviationP3.NU2232MinimumRollerSlipAtCaseB)
+                     KnownDeviationP3.NU2232MinimumRollerSlipAtCaseB
+                     KnownDeviationP0Network.HottestNodeIsTheOuterRing
+                     KnownDeviationP2Network.HousingAt10000Rpm
+                     KnownDeviationP2Network.SecondStepPowerDrop)
   add_test(NAME validation.known_deviation.${row} COMMAND validation_known_deviations --gtest_filter=${row})
   set_tests_properties(validation.known_deviation.${row} PROPERTIES WILL_FAIL TRUE)
   if(row MATCHES "Fem")
@@ -97,7 +102,9 @@ foreach(bound IN ITEMS DeviationBoundP0Dynamics.NeedleNeedleForce DeviationBound
                        DeviationBoundP0Fem.OuterRacewayMaximumOnTheSection DeviationBoundP2Fem.HousingAndContactPoint
                        DeviationBoundP2Fem.PlainIterationAt500Rpm DeviationBoundP3.CageGuidanceEffectAtCaseA
                        DeviationBoundP3.CageSlipWithOilTemperatureAtCaseA DeviationBoundP3.CaseCMaximumRollerSlip
-                       DeviationBoundP3.NU2232MaximumRollerSlipAtCaseC DeviationBoundP3.MeasuredSlips)
+                       DeviationBoundP3.NU2232MaximumRollerSlipAtCaseC DeviationBoundP3.MeasuredSlips
+                       DeviationBoundP0Network.ShaftRacewayAboveTheOuterRing
+                       DeviationBoundP2Network.HousingAndSecondStepPowerDrop)
   add_test(NAME validation.deviation_bound.${bound} COMMAND validation_known_deviations --gtest_filter=${bound})
   if(bound MATCHES "Fem")
     set_tests_properties(validation.deviation_bound.${bound} PROPERTIES ENVIRONMENT "${RBSIM_MPI_TEST_ENVIRONMENT}")

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "../test_support.hpp"
@@ -48,15 +49,45 @@ constexpr double kGuidanceEffect = 0.0718;
 constexpr double kCageSlipRise30To51 = 0.216;
 constexpr double kCaseCMaxSlip = 0.750;
 constexpr double kNU2232OverNU232 = 1.016;
+constexpr double kShaftOverOuterRing_K = 6.0, kNetworkHousing10000_degC = 70.7, kNetworkDrop500 = 0.129,
+                 kNetworkDrop10000 = 0.933;
 constexpr double kCageSlipA30 = 0.2107, kMinRollerSlipA30 = 0.0257, kMaxRollerSlipA30 = 1.0002,
                  kMinRollerSlipNU2232B = -0.0038;
 
 double outer_raceway_degC(const Case& c) { return run_case(c).fem->surfaces.at("outer_raceway").max_K - 273.15; }
 
+/// P2's plain iteration (no Aitken) of the rig FEM at 500 rpm (rows 48-49).
+FemRun p2_plain_iteration_at_500rpm() {
+  Case c = test::example_case("p2_spindle_rig_fem");
+  c.operating.inner_speed_rad_s = 500.0 * constants::rpm_to_rad_per_s;
+  c.thermal.aitken = false;
+  c.fem.vtu = false;
+  return *run_case(c).fem;
+}
+
+/// The largest difference of roller slip over the orbit between the outer- and inner-ring guided NU 2232, case A.
+double p3_guidance_effect_at_case_a() {
+  const Case base = test::p3_case(0.6, 0.05, 51.0);
+  const SlipResult outer = run_slip(test::p3_nu2232(base, false)).result;
+  const SlipResult inner = run_slip(test::p3_nu2232(base, true)).result;
+  double diff = 0.0;
+  for (std::size_t k = 0; k < outer.roller_slip.size(); ++k)
+    diff = std::max(diff, std::abs(outer.roller_slip[k] - inner.roller_slip[k]));
+  return diff;
+}
+
 Case p0_fem_case() {
   Case c = test::example_case("p0_needle_fem");
   c.fem.vtu = false;
   return c;
+}
+
+/// The section's outer raceway maximum at a load (N) and outer-ring speed (rpm), degC.
+double p0_fem_outer_raceway_degC(double load_N, double rpm) {
+  Case k = p0_fem_case();
+  k.operating.radial_load_N = load_N;
+  k.operating.outer_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
+  return outer_raceway_degC(k);
 }
 
 } // namespace
@@ -112,22 +143,14 @@ TEST(KnownDeviationP0Fem, TemperatureOrderingOfSection5) {
 // P0 Figures 14-15 (rows 41-42): 65-70 degC at the outer raceway over 2000-4500 N at 7000 rpm, 85 degC at 9000 rpm and
 // 3000 N. Deviation: with Palmgren's heat (load term f1 P1 d_m dominant) the FEM gives 60.0-84.5 degC over the loads
 // and 75.1 degC at 9000 rpm; P0's own heat (drag-dominated, sec. 4.1) grows with speed and hardly with load.
-TEST(KnownDeviationP0Fem, LoadAndSpeedSweepsOfFigures14And15) {
-  Case c = test::example_case("p0_needle_fem");
-  c.fem.vtu = false;
-  const auto outer_raceway_degC = [&](double load_N, double rpm) {
-    Case k = c;
-    k.operating.radial_load_N = load_N;
-    k.operating.outer_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
-    return run_case(k).fem->surfaces.at("outer_raceway").max_K - 273.15;
-  };
+TEST(KnownDeviationP0Fem, LoadSweepOfFigure14) {
   for (double load : {2000.0, 4500.0}) {
-    const double T = outer_raceway_degC(load, 7000.0);
+    const double T = p0_fem_outer_raceway_degC(load, 7000.0);
     EXPECT_GE(T, 65.0) << load;
     EXPECT_LE(T, 70.0) << load;
   }
-  EXPECT_NEAR(outer_raceway_degC(3000.0, 9000.0), 85.0, 5.0);
 }
+TEST(KnownDeviationP0Fem, SpeedOfFigure15) { EXPECT_NEAR(p0_fem_outer_raceway_degC(3000.0, 9000.0), 85.0, 5.0); }
 
 // P0 sec. 5 on the full 3D model (row 43): 65.9 degC at the outer raceway within 10 % of the rise, as row 38 on the
 // section. Deviation: with P0's shaft (17.3 mm) and ring (6.9 mm) in 3D the raceway reaches 59.1 degC: the shaft's
@@ -155,14 +178,12 @@ TEST(KnownDeviationP2Fem, ContactPointAt1000Rpm) {
 }
 
 // P2 sec. 2.3 (rows 48-49): the plain iteration at 500 rpm takes 3 steps and the power drops 2.4 % from the first to
-// the second. Deviation: 4 steps and 9.0 % — the first, 20 degC step with the assumed base oil is too viscous (row 16).
-TEST(KnownDeviationP2Fem, PlainIterationAt500Rpm) {
-  Case c = test::example_case("p2_spindle_rig_fem");
-  c.operating.inner_speed_rad_s = 500.0 * constants::rpm_to_rad_per_s;
-  c.thermal.aitken = false;
-  c.fem.vtu = false;
-  const FemRun f = *run_case(c).fem;
-  EXPECT_EQ(f.iterations.size(), 3u);
+// the second. Deviation: 4 steps and 8.1 % — the first, 20 degC step with the assumed base oil is too viscous (row 16).
+TEST(KnownDeviationP2Fem, PlainIterationStepsAt500Rpm) {
+  EXPECT_EQ(p2_plain_iteration_at_500rpm().iterations.size(), 3u);
+}
+TEST(KnownDeviationP2Fem, SecondStepPowerDropAt500Rpm) {
+  const FemRun f = p2_plain_iteration_at_500rpm();
   ASSERT_GE(f.iterations.size(), 2u);
   EXPECT_NEAR(1.0 - f.iterations[1].power_W / f.iterations[0].power_W, 0.024, 0.012);
 }
@@ -172,12 +193,7 @@ TEST(KnownDeviationP2Fem, PlainIterationAt500Rpm) {
 // w_c d_cl^2 / delta, and P3 gives none of the land width, diameter or clearance; with the estimated rails (12 mm,
 // 0.25 mm radial clearance) the land drag is a large part of the cage's load at case A.
 TEST(KnownDeviationP3, CageGuidanceEffectBelowOnePercentAtCaseA) {
-  const Case base = test::p3_case(0.6, 0.05, 51.0);
-  const SlipResult outer = run_slip(test::p3_nu2232(base, false)).result;
-  const SlipResult inner = run_slip(test::p3_nu2232(base, true)).result;
-  double diff = 0.0;
-  for (std::size_t k = 0; k < outer.roller_slip.size(); ++k)
-    diff = std::max(diff, std::abs(outer.roller_slip[k] - inner.roller_slip[k]));
+  const double diff = p3_guidance_effect_at_case_a();
   EXPECT_LT(diff, 0.01);
 }
 
@@ -265,15 +281,9 @@ TEST(DeviationBoundP0Fem, TemperatureOrderingOfSection5) {
 }
 
 TEST(DeviationBoundP0Fem, LoadAndSpeedSweepsOfFigures14And15) {
-  const auto at = [](double load_N, double rpm) {
-    Case k = p0_fem_case();
-    k.operating.radial_load_N = load_N;
-    k.operating.outer_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
-    return outer_raceway_degC(k);
-  };
-  expect_no_further(at(2000.0, 7000.0), 67.5, kFig14At2000N_degC, 0.5, "2000 N, 7000 rpm (P0: 65-70)");
-  expect_no_further(at(4500.0, 7000.0), 67.5, kFig14At4500N_degC, 0.5, "4500 N, 7000 rpm (P0: 65-70)");
-  expect_no_further(at(3000.0, 9000.0), 85.0, kFig15At9000rpm_degC, 0.5, "3000 N, 9000 rpm (P0: 85)");
+  expect_no_further(p0_fem_outer_raceway_degC(2000.0, 7000.0), 67.5, kFig14At2000N_degC, 0.5, "2000 N (P0: 65-70)");
+  expect_no_further(p0_fem_outer_raceway_degC(4500.0, 7000.0), 67.5, kFig14At4500N_degC, 0.5, "4500 N (P0: 65-70)");
+  expect_no_further(p0_fem_outer_raceway_degC(3000.0, 9000.0), 85.0, kFig15At9000rpm_degC, 0.5, "9000 rpm (P0: 85)");
 }
 
 TEST(DeviationBoundP0Fem, OuterRacewayMaximumOnTheFull3DModel) {
@@ -297,11 +307,7 @@ TEST(DeviationBoundP2Fem, HousingAndContactPoint) {
 }
 
 TEST(DeviationBoundP2Fem, PlainIterationAt500Rpm) {
-  Case c = test::example_case("p2_spindle_rig_fem");
-  c.operating.inner_speed_rad_s = 500.0 * constants::rpm_to_rad_per_s;
-  c.thermal.aitken = false;
-  c.fem.vtu = false;
-  const FemRun f = *run_case(c).fem;
+  const FemRun f = p2_plain_iteration_at_500rpm();
   ASSERT_GE(f.iterations.size(), 2u);
   expect_no_further(static_cast<double>(f.iterations.size()), 3.0, kPlainSteps500, 0.0, "plain steps at 500 rpm");
   expect_no_further(1.0 - f.iterations[1].power_W / f.iterations[0].power_W, 0.024, kSecondStepDrop500, 0.005,
@@ -309,12 +315,7 @@ TEST(DeviationBoundP2Fem, PlainIterationAt500Rpm) {
 }
 
 TEST(DeviationBoundP3, CageGuidanceEffectAtCaseA) {
-  const Case base = test::p3_case(0.6, 0.05, 51.0);
-  const SlipResult outer = run_slip(test::p3_nu2232(base, false)).result;
-  const SlipResult inner = run_slip(test::p3_nu2232(base, true)).result;
-  double diff = 0.0;
-  for (std::size_t k = 0; k < outer.roller_slip.size(); ++k)
-    diff = std::max(diff, std::abs(outer.roller_slip[k] - inner.roller_slip[k]));
+  const double diff = p3_guidance_effect_at_case_a();
   expect_no_further(diff, 0.0, kGuidanceEffect, 0.005, "outer- vs inner-guided roller slip");
 }
 
@@ -365,4 +366,61 @@ TEST(DeviationBoundP3, MeasuredSlips) {
   expect_no_further(s.min_A, 0.60, kMinRollerSlipA30, 0.01, "minimum roller slip, case A, 30 degC");
   expect_no_further(s.max_A, 0.80, kMaxRollerSlipA30, 0.01, "maximum roller slip, case A, 30 degC");
   expect_no_further(s.min_NU2232_B, 0.50, kMinRollerSlipNU2232B, 0.01, "NU 2232 minimum roller slip, case B");
+}
+
+// ---- Network rows the issue-14 review found without a test. ----
+
+namespace {
+
+/// A named node of a steady network run, degC.
+double node_degC(const ThermalRunResult& t, const std::string& name) {
+  for (std::size_t k = 0; k < t.names.size(); ++k)
+    if (t.names[k] == name) return t.T_degC.back()[k];
+  throw std::out_of_range("no node " + name);
+}
+
+/// The P2 rig network (examples/p2_spindle_rig.toml) at an inner-ring speed, plain iteration as P2.
+ThermalRunResult p2_network_at(double rpm, bool aitken) {
+  Case c = test::example_case("p2_spindle_rig");
+  c.operating.inner_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
+  c.thermal.aitken = aitken;
+  c.thermal.coupling_max_iterations = 200;
+  return *run_case(c).thermal;
+}
+
+double second_step_drop(const ThermalRunResult& t) { return 1.0 - t.coupling[1].power_W / t.coupling[0].power_W; }
+
+} // namespace
+
+// P0 sec. 5: the maximum at the outer raceway. Deviation (P0 network section of docs/validation.md): the network
+// estimate's hottest node is the fixed shaft's raceway (67.5 degC), 6.0 K above the outer ring.
+TEST(KnownDeviationP0Network, HottestNodeIsTheOuterRing) {
+  const ThermalRunResult t = *run_case(test::example_case("p0_needle_bearing")).thermal;
+  EXPECT_GE(node_degC(t, "outer_ring"), node_degC(t, "shaft_raceway"));
+}
+TEST(DeviationBoundP0Network, ShaftRacewayAboveTheOuterRing) {
+  const ThermalRunResult t = *run_case(test::example_case("p0_needle_bearing")).thermal;
+  expect_no_further(node_degC(t, "shaft_raceway") - node_degC(t, "outer_ring"), 0.0, kShaftOverOuterRing_K, 0.3,
+                    "shaft raceway - outer ring");
+}
+
+// P2 Fig. 12 text with the generic network (the rig estimated): housing 41.5 degC at 10 000 rpm within 15 % of the
+// rise; sec. 2.3 (row 16): second-step power drop 2.4 % at 500 rpm and 46.1 % at 10 000 rpm. Deviation: housing
+// surface 70.7 degC (+136 %), drops 12.9 % and 93.3 %: the lumped housing ring and the 5 K/W shaft path replace P2's
+// base plate and drive, and the first, 20 degC iteration with the assumed VG 32 base oil is far too viscous.
+TEST(KnownDeviationP2Network, HousingAt10000Rpm) {
+  const double T = node_degC(p2_network_at(10000.0, true), "housing_surface");
+  EXPECT_NEAR((T - 20.0) / (41.5 - 20.0), 1.0, 0.15) << T;
+}
+TEST(KnownDeviationP2Network, SecondStepPowerDrop) {
+  EXPECT_NEAR(second_step_drop(p2_network_at(500.0, false)), 0.024, 0.012);
+  EXPECT_NEAR(second_step_drop(p2_network_at(10000.0, false)), 0.461, 0.1);
+}
+TEST(DeviationBoundP2Network, HousingAndSecondStepPowerDrop) {
+  expect_no_further(node_degC(p2_network_at(10000.0, true), "housing_surface"), 41.5, kNetworkHousing10000_degC, 0.3,
+                    "network housing surface at 10 000 rpm");
+  expect_no_further(second_step_drop(p2_network_at(500.0, false)), 0.024, kNetworkDrop500, 0.005,
+                    "network second-step drop at 500 rpm");
+  expect_no_further(second_step_drop(p2_network_at(10000.0, false)), 0.461, kNetworkDrop10000, 0.005,
+                    "network second-step drop at 10 000 rpm");
 }

@@ -8,6 +8,7 @@
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/slip_series.hpp"
+#include "rbsim/slip/cage_friction.hpp"
 #include "rbsim/slip/load_zone.hpp"
 #include "rbsim/slip/shaft_loads.hpp"
 
@@ -133,6 +134,33 @@ TEST(LoadZone, P3ClosedFormLimits) {
   EXPECT_NEAR(z.max_deflection_m * 1e3, std::pow(z.max_load_N / (8.06e4 * std::pow(30.0, 8.0 / 9.0)), 0.9), 1e-15);
 }
 
+// The balanced load zone (issue 14, rbsim's default): the rollers' loads carry the applied load, checked by an
+// independent quadrature — the discrete sum over the Z rollers, averaged over 2000 positions of the set — from light
+// (one or two rollers loaded) to heavy loads, with clearance; P3's printed Q* = 5 F_R/Z does not (Stribeck's value
+// for zero clearance). At zero clearance the balanced Q* is near Stribeck's (4.08 F_R/Z for line contact, the 5
+// including an allowance for clearance).
+TEST(LoadZone, BalancedZoneCarriesTheAppliedLoad) {
+  const int Z = 19;
+  const auto carried = [Z](const P3LoadZone& z) {
+    constexpr int positions = 2000;
+    double sum = 0.0;
+    for (int m = 0; m < positions; ++m)
+      for (int j = 0; j < Z; ++j) {
+        const double psi = 2.0 * constants::pi * (j + (m + 0.5) / positions) / Z;
+        sum += z.load_at(psi) * std::cos(psi);
+      }
+    return sum / positions;
+  };
+  for (const double F : {20.0, 500.0, 5000.0, 80000.0})
+    for (const double Pd : {0.0, 30e-6, 120e-6}) {
+      const P3LoadZone z = balanced_load_zone(F, Z, 0.03, Pd);
+      EXPECT_NEAR(carried(z) / F, 1.0, 2e-4) << F << " N, " << Pd * 1e6 << " um";
+    }
+  EXPECT_LT(carried(p3_load_zone(500.0, Z, 0.03, 30e-6)) / 500.0, 0.6); // P3's form at light load with clearance
+  EXPECT_NEAR(balanced_load_zone(30000.0, Z, 0.03, 0.0).max_load_N / (30000.0 / Z), 4.08, 0.05);
+  EXPECT_EQ(balanced_load_zone(0.0, Z, 0.03, 30e-6).max_load_N, 0.0);
+}
+
 TEST(Slip, SlicedLoadsAgreeWithTheClosedFormOnTheZone) {
   Case c = test::p3_case(1.0, 1.0, 51.0);
   const SlipRun closed = run_slip(c);
@@ -191,4 +219,26 @@ TEST(SlipSeries, RunsInParallelLikeOneByOne) {
     EXPECT_NEAR(two[i].roller_slip_max, one[i].roller_slip_max, 1e-6);
   }
   EXPECT_TRUE(two.back().stationary);
+}
+
+// Petrov's law (P3 eq. 34, the cage lands of every model): the torque of a concentric short journal, M = 2 pi eta r^3
+// L omega / c (r land radius, L land width, c radial clearance), as the force at the land F = M / r; it opposes the
+// cage when the cage turns faster than its land. Numbers of an NU 232 land: eta 0.05 Pa s, 12 mm, 250 mm, 0.25 mm.
+TEST(CageFriction, PetrovIsTheShortJournalTorque) {
+  const double eta = 0.05, w = 12e-3, d = 0.25, c = 0.25e-3, dw = 10.0;
+  const double r = 0.5 * d, M = 2.0 * 3.14159265358979323846 * eta * r * r * r * w * dw / c;
+  EXPECT_NEAR(cage_land_friction_N(eta, w, d, c, 60.0 + dw, 60.0) * r / M, 1.0, 1e-12);
+  EXPECT_LT(cage_land_friction_N(eta, w, d, c, 50.0, 60.0), 0.0);
+  EXPECT_NEAR(M, 0.29452, 1e-5); // by hand: 2 pi 0.05 0.125^3 0.012 10 / 2.5e-4 N m
+}
+
+// Bercea's pocket friction as read (P3 eq. 42-46, docs/theory/slip.md), evaluated by hand (Python, 2026-12-16) at
+// eta 0.05 Pa s, D 32 mm, L 50 mm, d_m 230 mm, d_i 198 mm, omega_i 150 rad/s, Q_cgm 20 N:
+// V_rc = 8.45804 m/s, H_IRV = 2.59028e-3, lambda = 4.18630e-4, mu = 0.339276.
+TEST(CageFriction, BerceaPocketFrictionByHand) {
+  const PocketFriction p = bercea_pocket_friction(0.05, 0.032, 0.05, 0.23, 0.198, 150.0, 20.0);
+  EXPECT_NEAR(p.film_parameter / 2.590275815217392e-3, 1.0, 1e-12);
+  EXPECT_NEAR(p.lambda / 4.1863043478260876e-4, 1.0, 1e-12);
+  EXPECT_NEAR(p.coefficient / 0.33927582000550316, 1.0, 1e-12);
+  EXPECT_EQ(bercea_pocket_friction(0.05, 0.032, 0.05, 0.23, 0.198, 150.0, 0.0).coefficient, 0.0); // no pocket force
 }

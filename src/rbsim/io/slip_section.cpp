@@ -16,8 +16,10 @@ SlipCase read_slip_section(TableReader& t, const BearingGeometry& bearing) {
   SlipOptions& o = s.options;
   o.model =
       t.choice("model", {"combined", "harris"}, "combined") == "combined" ? SlipModel::combined : SlipModel::harris;
-  o.load_distribution = t.choice("load_distribution", {"p3", "sliced"}, "p3") == "p3" ? SlipLoadDistribution::p3
-                                                                                      : SlipLoadDistribution::sliced;
+  const std::string distribution = t.choice("load_distribution", {"balanced", "p3", "sliced"}, "balanced");
+  o.load_distribution = distribution == "p3"         ? SlipLoadDistribution::p3
+                        : distribution == "balanced" ? SlipLoadDistribution::balanced
+                                                     : SlipLoadDistribution::sliced;
   o.spin_moments = t.choice("spin_moments", {"dowson_traction", "film_shear"}, "dowson_traction") == "film_shear"
                        ? SpinMoments::film_shear
                        : SpinMoments::dowson_traction;

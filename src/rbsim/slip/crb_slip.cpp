@@ -149,7 +149,10 @@ void CrbSlipModel::solve(const SlipConditions& at, SlipResult& out, const OrbitL
   out.epicyclic_roller_speed_rad_s = wi * (1.0 - g * g) / (2.0 * g);
   out.load_zone_centre_rad = std::remainder(at.load.azimuth_rad, 2.0 * pi);
   if (out.load_zone_centre_rad < 0.0) out.load_zone_centre_rad += 2.0 * pi;
-  const P3LoadZone zone = p3_load_zone(at.load.magnitude_N, Z, b_.roller_length_m, b_.diametral_clearance_m);
+  const P3LoadZone zone =
+      o_.load_distribution == SlipLoadDistribution::p3
+          ? p3_load_zone(at.load.magnitude_N, Z, b_.roller_length_m, b_.diametral_clearance_m)
+          : balanced_load_zone(at.load.magnitude_N, Z, b_.roller_length_m, b_.diametral_clearance_m);
   out.load_zone_half_angle_rad = loads != nullptr ? loads->half_angle_rad : zone.half_angle_rad;
   const double cc = std::cos(out.load_zone_centre_rad), sc_ = std::sin(out.load_zone_centre_rad);
   const double cos_phi = std::cos(zone.half_angle_rad);

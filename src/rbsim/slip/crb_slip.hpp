@@ -14,7 +14,7 @@
 namespace rbsim {
 
 enum class SlipModel { combined, harris };
-enum class SlipLoadDistribution { p3, sliced };
+enum class SlipLoadDistribution { p3, balanced, sliced };
 /// What turns the roller about its axis: Dowson's sliding traction (default), or P3 eq. 28-33's Newtonian film shear
 /// at the supply viscosity.
 enum class SpinMoments { dowson_traction, film_shear };
@@ -36,7 +36,7 @@ SlipBearingData slip_bearing_data(const BearingGeometry& g);
 
 struct SlipOptions {
   SlipModel model = SlipModel::combined;
-  SlipLoadDistribution load_distribution = SlipLoadDistribution::p3;
+  SlipLoadDistribution load_distribution = SlipLoadDistribution::balanced;
   SpinMoments spin_moments = SpinMoments::dowson_traction;
   int azimuth_steps = 360;                  ///< orbit integration steps (BDF2 in azimuth)
   bool rolling_resistance = true;           ///< Dowson's -9.2 G^-0.3 Ubar^0.7 term of eq. 16

@@ -18,6 +18,11 @@ struct P3LoadZone {
 
 P3LoadZone p3_load_zone(double radial_load_N, int rollers, double roller_length_m, double diametral_clearance_m);
 
+/// The same shape with the maximum load that balances the applied load: Z Q* J_r(epsilon) = F_R, J_r the orbit average
+/// of Q(psi)/Q* cos(psi) (Harris's radial integral), solved for the maximum deflection. P3's Q* = 5 F_R/Z is Stribeck's
+/// approximation for zero clearance; with clearance it does not carry F_R (an NU 2210 with 30 um at 500 N: 167 N).
+P3LoadZone balanced_load_zone(double radial_load_N, int rollers, double roller_length_m, double diametral_clearance_m);
+
 /// Inner-raceway roller loads on a periodic azimuth grid (from the load-zone centre), linearly interpolated from
 /// rbsim's sliced quasi-static solutions with the roller set rotated to `positions` offsets.
 struct OrbitLoadTable {
