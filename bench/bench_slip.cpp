@@ -11,6 +11,7 @@
 #include "rbsim/app/slip_run.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/slip/load_zone.hpp"
 
 namespace {
 
@@ -47,6 +48,24 @@ void BM_SlipSteady(benchmark::State& state) {
   }
   state.counters["cage_slip"] = r.cage_slip;
 }
+/// The load zone alone: P3's printed form against the balanced one (issue 14, docs/theory/slip.md), NU 232 rollers
+/// at case A's and case C's loads with the example's clearance.
+void BM_LoadZone(benchmark::State& state) {
+  const rbsim::Case c = p3_case();
+  const rbsim::SlipBearingData b = rbsim::slip_bearing_data(c.bearing);
+  const double load = state.range(1) == 0 ? 7400.0 : 78400.0;
+  const bool balanced = state.range(0) == 1;
+  double sink = 0.0;
+  for (auto _ : state) {
+    const rbsim::P3LoadZone z =
+        balanced ? rbsim::balanced_load_zone(load, b.rollers, b.roller_length_m, b.diametral_clearance_m)
+                 : rbsim::p3_load_zone(load, b.rollers, b.roller_length_m, b.diametral_clearance_m);
+    sink += z.max_load_N;
+    benchmark::DoNotOptimize(sink);
+  }
+}
+BENCHMARK(BM_LoadZone)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
+
 BENCHMARK(BM_SlipSteady)
     ->ArgsProduct({{0, 1, 2}, {72, 360}})
     ->ArgNames({"case", "steps"})
