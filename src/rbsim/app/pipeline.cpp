@@ -91,9 +91,8 @@ MechanicsAndLosses heat_source(const Case& c) {
 
 namespace {
 
-/// The ledger of a network at temperatures T with the heat of `losses` in its nodes.
-EnergyLedger network_ledger(const ThermalNetwork& net, const std::vector<double>& T, const LossReport& losses) {
-  const NetworkHeatFlows f = heat_flows(net, T);
+/// The ledger of a network with the heat of `losses` in its nodes, from its flows at the final temperatures.
+EnergyLedger network_ledger(const NetworkHeatFlows& f, const LossReport& losses) {
   EnergyLedger e;
   e.loss_model = losses.model;
   e.loss_model_total_W = losses.total_W;
@@ -104,9 +103,14 @@ EnergyLedger network_ledger(const ThermalNetwork& net, const std::vector<double>
   return e;
 }
 
-} // namespace
+/// H_i, H_e and the elements' own heat of a loss report, as every network takes them (heat_placement.hpp).
+template <class NetworkInputs> void set_heat(NetworkInputs& in, const LossReport& losses) {
+  const HeatPlacement heat = place_heat(losses);
+  in.inner_heat_W = heat.inner_contacts_W;
+  in.outer_heat_W = heat.outer_contacts_W;
+  in.elements_heat_W = heat.elements_W;
+}
 
-namespace {
 double relative_rpm(const Case& c) {
   return std::abs(c.operating.inner_speed_rad_s - c.operating.outer_speed_rad_s) * 60.0 /
          (2.0 * 3.14159265358979323846);
@@ -134,10 +138,7 @@ ThermalNetwork build_p1_network(const Case& c, const LossReport& losses, double*
   in.ambient_K = t.ambient_K;
   in.penetration_rate =
       t.penetration_from_fit ? p1_penetration_rate(relative_rpm(c), t.oil_flow_m3_per_s * 60000.0) : t.penetration_rate;
-  const HeatPlacement heat = place_heat(losses);
-  in.inner_heat_W = heat.inner_contacts_W;
-  in.outer_heat_W = heat.outer_contacts_W;
-  in.elements_heat_W = heat.elements_W;
+  set_heat(in, losses);
   if (penetration_rate != nullptr) *penetration_rate = in.penetration_rate;
   return p1_network(in);
 }
@@ -177,10 +178,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
     BearingNetworkInputs in = bearing_network_inputs(c);
-    const HeatPlacement heat = place_heat(ml.losses);
-    in.inner_heat_W = heat.inner_contacts_W;
-    in.outer_heat_W = heat.outer_contacts_W;
-    in.elements_heat_W = heat.elements_W;
+    set_heat(in, ml.losses);
     net = bearing_network(c.bearing, ml.state, in, &warnings);
     const SteadyResult s = solve_steady(net);
     out.energy_imbalance_relative = s.energy_imbalance_relative;
@@ -211,8 +209,8 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   std::vector<double> row;
   for (double T : x) row.push_back(T - 273.15);
   out.T_degC.push_back(row);
-  out.energy = network_ledger(net, x, ml.losses);
   const NetworkHeatFlows flows = heat_flows(net, x);
+  out.energy = network_ledger(flows, ml.losses);
   const auto oil = flows.to_fixed_by_node_W.find("oil");
   out.oil_heat_W.push_back(oil != flows.to_fixed_by_node_W.end() ? oil->second : 0.0);
   out.inner_heat_W = 2.0 * net.nodes()[N::inner_ring].source_W;
@@ -251,7 +249,7 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   };
   // The heat the network's sources hold at each recorded time.
   const auto ledger = [&](const ThermalNetwork& network, const std::vector<double>& T) {
-    out.energy = network_ledger(network, T, out.final_state ? out.final_state->source.losses : losses);
+    out.energy = network_ledger(heat_flows(network, T), out.final_state ? out.final_state->source.losses : losses);
   };
   const auto record = [&](double time, const std::vector<double>& T) {
     out.times_s.push_back(time);
