@@ -41,7 +41,7 @@ add_custom_command(
           ${CMAKE_SOURCE_DIR}/cmake/embed_data.cmake
   DEPENDS ${RBSIM_DATA_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_data.cmake
   COMMENT "Embedding data/*.toml" VERBATIM)
-file(GLOB RBSIM_EXAMPLE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.toml)
+file(GLOB RBSIM_EXAMPLE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.toml ${CMAKE_SOURCE_DIR}/examples/*.csv)
 set(RBSIM_EMBEDDED_EXAMPLES ${CMAKE_BINARY_DIR}/generated/embedded_examples.cpp)
 add_custom_command(
   OUTPUT ${RBSIM_EMBEDDED_EXAMPLES}
@@ -55,6 +55,7 @@ add_library(rbsim
   src/rbsim/core/table_reader.cpp
   src/rbsim/core/newton.cpp
   src/rbsim/core/database.cpp
+  src/rbsim/core/progress.cpp
   src/rbsim/materials/material.cpp
   src/rbsim/lubricant/lubricant.cpp
   src/rbsim/geometry/bearing_geometry.cpp
@@ -120,9 +121,17 @@ add_library(rbsim
   src/rbsim/io/dynamics_json.cpp
   src/rbsim/app/pipeline.cpp
   src/rbsim/io/sweep.cpp
+  src/rbsim/io/scalar_outputs.cpp
+  src/rbsim/io/case_json.cpp
+  src/rbsim/io/case_run.cpp
+  src/rbsim/io/examples.cpp
+  src/rbsim/io/inputs_output.cpp
   ${RBSIM_EMBEDDED}
   ${RBSIM_EMBEDDED_EXAMPLES})
 add_library(rbsim::rbsim ALIAS rbsim)
+# Position-independent: the Python module (python/) links this library into a shared object.
+set_target_properties(rbsim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_definitions(rbsim PUBLIC RBSIM_VERSION="${PROJECT_VERSION}")
 target_include_directories(rbsim PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
 target_compile_features(rbsim PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
@@ -145,9 +154,10 @@ endforeach()
 set_source_files_properties(${RBSIM_FEM_SOURCES} PROPERTIES COMPILE_OPTIONS "${RBSIM_DEAL_II_SYSTEM_INCLUDES}")
 target_link_libraries(rbsim PRIVATE ${DEAL_II_TARGET_RELEASE} ${GMSH_LIBRARY})
 
-add_executable(rbsim_cli apps/rbsim/main.cpp)
+add_executable(rbsim_cli apps/rbsim/main.cpp apps/rbsim/progress_line.cpp)
 set_target_properties(rbsim_cli PROPERTIES OUTPUT_NAME rbsim)
 target_link_libraries(rbsim_cli PRIVATE rbsim CLI11::CLI11 fmt::fmt rbsim_warnings)
+target_compile_definitions(rbsim_cli PRIVATE RBSIM_PYTHON_EXECUTABLE="${RBSIM_PYTHON}")
 
 install(TARGETS rbsim rbsim_cli rbsim_warnings EXPORT rbsimTargets RUNTIME DESTINATION bin ARCHIVE DESTINATION lib)
 install(DIRECTORY src/rbsim DESTINATION include FILES_MATCHING PATTERN "*.hpp")
@@ -158,6 +168,11 @@ configure_package_config_file(cmake/rbsimConfig.cmake.in ${CMAKE_BINARY_DIR}/rbs
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/rbsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/rbsimConfig.cmake ${CMAKE_BINARY_DIR}/rbsimConfigVersion.cmake
         DESTINATION lib/cmake/rbsim)
+
+option(RBSIM_BUILD_PYTHON "Build the Python package (pybind11, Debian's pybind11-dev)" ON)
+if(RBSIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(RBSIM_BUILD_TESTS)
   enable_testing()

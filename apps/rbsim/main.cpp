@@ -1,16 +1,27 @@
 // rbsim command line: run, check and example. No physics here; exit codes 0 ok, 2 input error, 3 model/solver error.
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
+#include "progress_line.hpp"
 
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/case_run.hpp"
+#include "rbsim/io/examples.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/slip_series.hpp"
 #include "rbsim/io/study.hpp"
@@ -27,58 +38,39 @@ std::vector<rbsim::SlipSample> case_series(const rbsim::Case& c) {
   return rbsim::read_slip_series(rbsim::resolve_case_path(c, c.slip.series_file), c.slip.from_shaft);
 }
 
-/// A case with a [study]: every variant at every operating point (slip), written as two CSV tables and a summary.
-int study_command(const rbsim::Case& c, const toml::table& root, const std::filesystem::path& dir, bool quiet) {
-  const std::vector<rbsim::StudyPoint> points = rbsim::run_study(root);
-  nlohmann::json list = nlohmann::json::array();
-  for (const rbsim::StudyPoint& p : points) {
-    nlohmann::json j = {{"variant", p.variant}, {"operating", p.operating}, {"ok", p.ok}};
-    if (p.ok) {
-      j["radial_load_N"] = p.run.load.magnitude_N;
-      j["cage_slip"] = p.run.result.cage_slip;
-      j["roller_slip_min"] = p.run.result.roller_slip_min;
-      j["roller_slip_max"] = p.run.result.roller_slip_max;
-    } else {
-      j["error"] = p.error;
-    }
-    list.push_back(std::move(j));
-  }
-  const nlohmann::json summary = {{"case", {{"name", c.name}, {"analyses", {"study"}}}}, {"study", list}};
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw rbsim::InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
-  rbsim::write_file_atomically(dir / "study_summary.csv", rbsim::study_summary_csv(points));
-  rbsim::write_file_atomically(dir / "study_orbits.csv", rbsim::study_orbits_csv(points));
-  rbsim::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-  if (!quiet) {
-    std::cout << "rbsim: study '" << c.name << "', " << points.size() << " variant x operating pairs\n";
-    for (const rbsim::StudyPoint& p : points)
-      std::cout << "  " << p.variant << " @ " << p.operating << ": "
-                << (p.ok ? "cage slip " + std::to_string(100.0 * p.run.result.cage_slip) + " %, roller slip max " +
-                               std::to_string(100.0 * p.run.result.roller_slip_max) + " %"
-                         : "failed: " + p.error)
-                << "\n";
-    std::cout << "results written to " << dir.string() << "/\n";
-  }
-  return 0;
+/// The console lines of a [study] run: one per variant x operating pair.
+std::string study_console(const rbsim::CaseRun& run) {
+  std::string text =
+      "rbsim: study '" + run.c.name + "', " + std::to_string(run.study_points.size()) + " variant x operating pairs\n";
+  for (const rbsim::StudyPoint& p : run.study_points)
+    text +=
+        "  " + p.variant + " @ " + p.operating + ": " +
+        (!p.ok                ? "failed: " + p.error
+         : !p.outputs.empty() ? std::to_string(p.outputs.size()) + " results (study_summary.csv)"
+                              : "cage slip " + std::to_string(100.0 * p.run.result.cage_slip) + " %, roller slip max " +
+                                    std::to_string(100.0 * p.run.result.roller_slip_max) + " %") +
+        "\n";
+  return text;
 }
 
-int run_command(const std::string& case_path, const std::string& out_dir, bool quiet) {
-  const rbsim::Case c = rbsim::load_case_file(case_path);
-  {
-    const toml::table root = rbsim::parse_case_file(case_path);
-    if (rbsim::has_study(root))
-      return study_command(
-          c, root, out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir), quiet);
-  }
-  const std::vector<rbsim::SlipSample> series = case_series(c);
-  rbsim::Results r = rbsim::run_case(c);
-  if (!series.empty()) r.slip_series = rbsim::run_slip_series(c, series);
+int report_command(const std::string& results_dir);
+
+int run_command(const std::string& case_path, const std::string& out_dir, bool quiet, bool report) {
+  const toml::table root = rbsim::parse_case_file(case_path);
+  const std::string source_dir = std::filesystem::absolute(std::filesystem::path(case_path)).parent_path().string();
+  const rbsim::CaseRun run = [&] {
+    const rbsim::ProgressScope progress(quiet ? rbsim::ProgressCallback{} : rbsim::cli::progress_line());
+    rbsim::CaseRun r = rbsim::run_case_document(root, source_dir);
+    rbsim::cli::finish_progress_line();
+    return r;
+  }();
   const std::filesystem::path dir =
-      out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
-  rbsim::write_results(dir, c, r);
-  if (!quiet) std::cout << rbsim::console_table(c, r) << "results written to " << dir.string() << "/\n";
-  return 0;
+      out_dir.empty() ? std::filesystem::path("results") / run.c.name : std::filesystem::path(out_dir);
+  rbsim::write_run(dir, run);
+  if (!quiet)
+    std::cout << (run.study ? study_console(run) : rbsim::console_table(run.c, run.results)) << "results written to "
+              << dir.string() << "/\n";
+  return report ? report_command(dir.string()) : 0;
 }
 
 int check_command(const std::string& case_path) {
@@ -98,12 +90,17 @@ int compare_losses_command(const std::string& case_path) {
 }
 
 int sweep_command(const std::string& case_path, const std::vector<std::string>& vary, const std::string& out_dir,
-                  unsigned threads) {
+                  unsigned threads, bool quiet) {
   const toml::table base = rbsim::parse_case_file(case_path);
   const rbsim::Case c = rbsim::load_case_table(base); // the base case must be valid itself
   std::vector<rbsim::SweepAxis> axes;
   for (const std::string& v : vary) axes.push_back(rbsim::parse_sweep_axis(v, base));
-  const auto points = rbsim::run_sweep(base, axes, threads);
+  const auto points = [&] {
+    const rbsim::ProgressScope progress(quiet ? rbsim::ProgressCallback{} : rbsim::cli::progress_line());
+    auto p = rbsim::run_sweep(base, axes, threads);
+    rbsim::cli::finish_progress_line();
+    return p;
+  }();
   const std::filesystem::path dir =
       out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
   std::error_code ec;
@@ -122,18 +119,60 @@ int sweep_command(const std::string& case_path, const std::vector<std::string>& 
   return 0;
 }
 
-int example_command(const std::string& name) {
-  for (int i = 0; i < rbsim::embedded::example_count; ++i) {
-    if (name == rbsim::embedded::examples[i].name) {
-      std::cout << rbsim::embedded::examples[i].text;
-      return 0;
+int example_command(const std::string& name, const std::string& to_dir) {
+  if (name.empty()) {
+    std::cout << "examples:";
+    for (const std::string& n : rbsim::example_names()) std::cout << " " << n;
+    std::cout << "\n";
+    return 0;
+  }
+  if (!to_dir.empty()) {
+    for (const std::filesystem::path& p : rbsim::write_example(name, to_dir)) std::cout << p.string() << "\n";
+    return 0;
+  }
+  std::vector<std::string> reads;
+  std::cout << rbsim::flattened_example(name, &reads);
+  for (const std::string& file : reads)
+    std::cerr << "rbsim: example " << name << " reads " << file << ", which is not printed: rbsim example " << name
+              << " --to DIR writes both\n";
+  return 0;
+}
+
+/// The folder holding the Python package: build/python beside build/bin, or the installed dist-packages.
+std::filesystem::path python_package_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const char* candidate : {"../python", "../lib/python3/dist-packages"}) {
+      const std::filesystem::path dir = exe.parent_path() / candidate;
+      if (std::filesystem::exists(dir / "rbsim" / "report.py")) return std::filesystem::weakly_canonical(dir);
     }
   }
-  if (!name.empty()) std::cerr << "rbsim: no example named '" << name << "'\n";
-  std::cerr << "examples:";
-  for (int i = 0; i < rbsim::embedded::example_count; ++i) std::cerr << " " << rbsim::embedded::examples[i].name;
-  std::cerr << "\n";
-  return name.empty() ? 0 : exit_input_error;
+  return {};
+}
+
+/// rbsim report DIR: the report is drawn by the Python package (matplotlib), run with Debian's python3.
+int report_command(const std::string& results_dir) {
+  if (!std::filesystem::is_directory(results_dir))
+    throw rbsim::InputError("report", "'" + results_dir + "' is not a results directory");
+  const std::filesystem::path package = python_package_dir();
+  if (package.empty())
+    throw rbsim::ModelError("report: the Python package rbsim (report.py) is not beside this rbsim binary");
+  const char* existing = std::getenv("PYTHONPATH");
+  const std::string path =
+      package.string() + (existing != nullptr && *existing != '\0' ? ":" + std::string(existing) : "");
+  setenv("PYTHONPATH", path.c_str(), 1);
+  std::vector<std::string> args{RBSIM_PYTHON_EXECUTABLE, "-m", "rbsim.report", results_dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+    throw rbsim::ModelError(std::string("report: cannot start ") + RBSIM_PYTHON_EXECUTABLE);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw rbsim::ModelError("report: lost the report process");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : exit_model_error;
 }
 
 } // namespace
@@ -141,12 +180,14 @@ int example_command(const std::string& name) {
 int main(int argc, char** argv) {
   CLI::App app{"rbsim - rolling-element bearing simulator"};
   app.require_subcommand(1);
-  std::string case_path, out_dir, example_name;
-  bool quiet = false;
+  app.set_version_flag("--version", std::string("rbsim ") + RBSIM_VERSION);
+  std::string case_path, out_dir, example_name, example_to, results_dir;
+  bool quiet = false, with_report = false;
   CLI::App* run = app.add_subcommand("run", "run the analyses a case names and write results");
   run->add_option("case", case_path, "case file (TOML)")->required();
   run->add_option("--out", out_dir, "output directory (default results/<case name>/)");
-  run->add_flag("--quiet,-q", quiet, "no console table");
+  run->add_flag("--quiet,-q", quiet, "no console table, no progress");
+  run->add_flag("--report", with_report, "then write report.html into the results directory (rbsim report)");
   CLI::App* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_path, "case file (TOML)")->required();
   CLI::App* compare = app.add_subcommand("compare-losses", "every applicable loss model, side by side");
@@ -158,8 +199,12 @@ int main(int argc, char** argv) {
   sweep->add_option("--vary", vary, "KEY=START:STOP:COUNT[ UNIT], repeatable (grid)")->required();
   sweep->add_option("--out", out_dir, "output directory (default results/<case name>/)");
   sweep->add_option("--threads", threads, "worker threads (default: all cores)");
+  sweep->add_flag("--quiet,-q", quiet, "no progress");
   CLI::App* example = app.add_subcommand("example", "print a shipped example case (no name: list them)");
   example->add_option("name", example_name, "example name");
+  example->add_option("--to", example_to, "write the case, its bases and its series files into this directory");
+  CLI::App* report = app.add_subcommand("report", "write report.html (and PNGs) for a results directory");
+  report->add_option("results", results_dir, "results directory of rbsim run or sweep")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,11 +212,12 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : exit_input_error;
   }
   try {
-    if (run->parsed()) return run_command(case_path, out_dir, quiet);
+    if (run->parsed()) return run_command(case_path, out_dir, quiet, with_report);
     if (check->parsed()) return check_command(case_path);
     if (compare->parsed()) return compare_losses_command(case_path);
-    if (sweep->parsed()) return sweep_command(case_path, vary, out_dir, threads);
-    if (example->parsed()) return example_command(example_name);
+    if (sweep->parsed()) return sweep_command(case_path, vary, out_dir, threads, quiet);
+    if (example->parsed()) return example_command(example_name, example_to);
+    if (report->parsed()) return report_command(results_dir);
   } catch (const rbsim::InputError& e) {
     std::cerr << "rbsim: input error: " << e.what() << "\n";
     return exit_input_error;

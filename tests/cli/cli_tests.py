@@ -3,6 +3,7 @@
 leave no output behind. Usage: cli_tests.py RBSIM_BINARY EXAMPLES_DIR"""
 import json
 import math
+import os
 import subprocess
 import sys
 import tempfile
@@ -68,7 +69,21 @@ with tempfile.TemporaryDirectory() as tmp:
                 check(f"{case.name} last coupling entry = final heat",
                       abs(its[-1]["power_W"] - e["loss_model_total_W"]) <= 1e-9 * scale, its[-1])
         ex = run("example", case.stem)
-        check(f"example {case.stem}", ex.returncode == 0 and ex.stdout == case.read_text())
+        if "base = " not in case.read_text():
+            check(f"example {case.stem}", ex.returncode == 0 and ex.stdout == case.read_text())
+        else:  # bases merged in: the printed case is valid where it is saved (a series file comes with --to)
+            alone = tmp / "example_alone" / f"{case.stem}.toml"
+            alone.parent.mkdir(exist_ok=True)
+            alone.write_text(ex.stdout)
+            series = "series = " in ex.stdout
+            chk = run("check", str(alone))
+            check(f"example {case.stem} runs where it is written",
+                  ex.returncode == 0 and (chk.returncode == 0 or (series and "--to" in ex.stderr)), chk.stderr)
+        to = tmp / "example_to" / case.stem
+        ex = run("example", case.stem, "--to", str(to))
+        chk = run("check", str(to / case.name))
+        check(f"example {case.stem} --to DIR runs there", ex.returncode == 0 and chk.returncode == 0,
+              ex.stderr + chk.stderr)
         if "quasi_static" not in summary:  # slip-only (series, study), dynamics and fem cases
             check(f"{case.name} has slip, study, dynamics or fem results",
                   "slip" in summary or "study" in summary or "dynamics" in summary or "fem" in summary)
@@ -339,7 +354,22 @@ with tempfile.TemporaryDirectory() as tmp:
     r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", "operating.radial_load=2:4.5:6 kN",
             "--out", str(tmp / "sweep_kN"), "--threads", "1")
     text = (tmp / "sweep_kN" / "sweep.csv").read_text() if (tmp / "sweep_kN" / "sweep.csv").exists() else ""
-    check("sweep with unit", r.returncode == 0 and '"4.5 kN",ok' in text and text.count(",ok,") == 6, text[:300])
+    check("sweep with unit", r.returncode == 0 and text.startswith("operating.radial_load_kN,status,error,")
+          and "\n4.5,ok," in text and text.count(",ok,") == 6, text[:300])
+    # Progress: plain lines on a pipe (RBSIM_PROGRESS_DELAY=0 reports from the first event), none with --quiet.
+    env = dict(os.environ, RBSIM_PROGRESS_DELAY="0")
+    r = subprocess.run([rbsim, "sweep", str(examples / "p0_needle_bearing.toml"), "--vary",
+                        "operating.radial_load=2:4.5:6 kN", "--out", str(tmp / "sweep_progress"), "--threads", "1"],
+                       capture_output=True, text=True, env=env)
+    check("sweep progress line", r.returncode == 0 and "rbsim: sweep " in r.stderr and "/6 (" in r.stderr, r.stderr)
+    r = subprocess.run([rbsim, "sweep", str(examples / "p0_needle_bearing.toml"), "--vary",
+                        "operating.radial_load=2:4.5:6 kN", "--out", str(tmp / "sweep_progress"), "--quiet"],
+                       capture_output=True, text=True, env=env)
+    check("sweep --quiet prints no progress", r.returncode == 0 and r.stderr == "", r.stderr)
+    r = run("--version")
+    check("--version on stdout", r.returncode == 0 and r.stdout.startswith("rbsim "), r.stdout + r.stderr)
+    r = run("example")
+    check("example list on stdout", r.returncode == 0 and "p3_startup" in r.stdout, r.stdout + r.stderr)
     for bad in ("operating.outer_ring_speed=4000:9000", "operating.no_such_key=1:2:3", "operating.outer_ring_speed=1:2:0"):
         r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", bad, "--out", str(tmp / "bad_sweep"))
         check(f"bad --vary {bad}", r.returncode == 2 and not (tmp / "bad_sweep").exists(), r.stderr)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/progress.hpp"
 #include "rbsim/dynamics/stiff_integrator.hpp"
 #include "rbsim/model/case.hpp"
 
@@ -49,6 +50,7 @@ DynamicsWindow<Sample> sample_dynamics_window(const DynamicsCase& dc, double per
   for (int k = 1; k <= outputs; ++k) {
     const double t = dc.revolutions * period_s * k / outputs;
     w.samples.push_back(advance(t));
+    report_progress("dynamics", static_cast<std::size_t>(k), static_cast<std::size_t>(outputs));
     if (!dc.settle || w.samples.size() % per_block != 0) continue;
     const std::size_t end = w.samples.size();
     const Sample block = average(w.samples, end - per_block, end);

@@ -9,6 +9,7 @@
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/progress.hpp"
 #include "rbsim/core/table_reader.hpp"
 #include "rbsim/coupling/relaxation.hpp"
 #include "rbsim/fem/gmsh_geometry.hpp"
@@ -158,6 +159,7 @@ void check_fem_case(const Case& c) {
 }
 
 FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
+  report_progress("fem: meshing", 0, 0);
   FemRun run;
   run.model = "rig";
   run.heat_model = heat_model_name(c);
@@ -179,6 +181,7 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
   std::vector<double> x, watched_prev; // coupling temperatures (inner ring, balls, outer ring); watched values
   std::shared_ptr<fem::Solution> solution;
   for (int it = 1;; ++it) {
+    report_progress("fem: viscosity iteration " + std::to_string(it), 0, 0);
     const fem::Problem pb = rig_problem(c, ml, L, *mesh);
     if (it == 1)
       for (const std::string& s : insulated_surfaces(*mesh, pb))

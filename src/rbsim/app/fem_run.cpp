@@ -11,6 +11,7 @@
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/progress.hpp"
 #include "rbsim/fem/gmsh_geometry.hpp"
 #include "rbsim/losses/heat_placement.hpp"
 #include "rbsim/thermal/bearing_network.hpp"
@@ -64,6 +65,7 @@ void read_probes(const Case& c, const fem::Solution& solution, FemRun& run) {
 }
 
 FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
+  report_progress("fem: meshing", 0, 0);
   if (c.fem.model == "rig") return run_fem_rig(c, ml);
   const BearingGeometry& g = c.bearing;
   const FemCase& fc = c.fem;
@@ -155,6 +157,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   apply_case_boundaries(c, ml.state, section.mesh, pb);
   fem::Options o;
   o.degree = fc.degree;
+  report_progress("fem: solving", 0, 0);
   auto solution = std::make_shared<fem::Solution>(fem::solve_steady(section.mesh, pb, o));
   run.dofs = solution->dofs;
   run.cg_iterations = solution->linear_iterations;

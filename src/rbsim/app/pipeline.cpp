@@ -1,5 +1,7 @@
 #include "rbsim/app/pipeline.hpp"
 
+#include "rbsim/core/progress.hpp"
+
 #include <algorithm>
 #include <array>
 
@@ -184,6 +186,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   std::vector<std::string> warnings;
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
+    report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
     BearingNetworkInputs in = bearing_network_inputs(c);
     set_heat(in, ml.losses);
     net = bearing_network(c.bearing, ml.state, in, &warnings);
@@ -277,6 +280,8 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
       AitkenRelaxation relax(t.aitken);
       bool with_clearance = false;
       for (int it = 1; it <= t.coupling_max_iterations; ++it) {
+        report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
+        report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
         recouple(it, x, net, 0.0, with_clearance);
         s = solve_steady(net);
         std::vector<double> next = x;

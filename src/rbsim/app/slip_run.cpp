@@ -1,9 +1,12 @@
 #include "rbsim/app/slip_run.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <thread>
+
+#include "rbsim/core/progress.hpp"
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
@@ -117,6 +120,8 @@ std::vector<SlipSeriesRow> run_slip_series(const Case& c, const std::vector<Slip
                                                      static_cast<unsigned>(std::max<std::size_t>(1, samples.size()))));
   SlipOptions options = c.slip.options;
   options.azimuth_steps = c.slip.series_azimuth_steps;
+  const std::shared_ptr<ProgressSink> progress = current_progress_sink();
+  std::atomic<std::size_t> finished{0};
   const auto work = [&](std::size_t begin, std::size_t end) {
     CrbSlipModel model(b, options);
     SlipResult r; // reused: no allocation per sample once sized
@@ -141,6 +146,7 @@ std::vector<SlipSeriesRow> run_slip_series(const Case& c, const std::vector<Slip
         row.ok = false;
         row.error = e.what();
       }
+      if (progress) report_progress(progress, "slip series", ++finished, samples.size());
     }
   };
   std::vector<std::thread> pool;

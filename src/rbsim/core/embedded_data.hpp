@@ -14,6 +14,8 @@ struct ExampleFile {
   const char* name;
   const char* text;
 };
-extern const ExampleFile examples[];
+extern const ExampleFile examples[]; ///< example cases by name (no .toml)
 extern const int example_count;
+extern const ExampleFile example_files[]; ///< files the examples read (series CSVs), by file name
+extern const int example_file_count;
 } // namespace rbsim::embedded

@@ -93,6 +93,8 @@ template <int dim> struct SolutionData : Solution::Impl {
   dealii::DoFHandler<dim> dof;
   dealii::Vector<double> T;
   int degree = 1;
+  std::map<std::string, int> body_ids; ///< for the VTU's field data (ParaView shows the body a "body" value is)
+  Geometry geometry = Geometry::planar;
 
   [[nodiscard]] double at(const Point& p) const override {
     dealii::Point<dim> q;
@@ -126,12 +128,34 @@ template <int dim> struct SolutionData : Solution::Impl {
     out.add_data_vector(celsius, "temperature_degC");
     out.add_data_vector(body, "body");
     out.build_patches(*mapping, static_cast<unsigned>(degree), dealii::DataOut<dim>::curved_inner_cells);
+    std::ostringstream text;
+    out.write_vtu(text);
+    std::string vtu = text.str();
+    // deal.II names a default "scalars" array that does not exist: point ParaView at the temperature, and state what
+    // the numbers mean - the unit of the coordinates, the symmetry axis, the name of every body id.
+    const std::string scalars = "Scalars=\"scalars\"";
+    if (const auto at = vtu.find(scalars); at != std::string::npos)
+      vtu.replace(at, scalars.size(), "Scalars=\"temperature_degC\"");
+    std::ostringstream field;
+    field << "<!-- rbsim: coordinates in metres; "
+          << (geometry == Geometry::axisymmetric ? "axisymmetric section: x is the radius, y the axial position, "
+                                                   "the symmetry axis is x = 0"
+              : geometry == Geometry::planar     ? "planar cross-section (per metre of length along z)"
+                                                 : "3D solid")
+          << "; cell array \"body\" = the ids of the field data arrays body_id_<name> -->\n<FieldData>\n";
+    for (const auto& [name, id] : body_ids)
+      field << "  <DataArray type=\"Int32\" Name=\"body_id_" << name << "\" NumberOfTuples=\"1\" format=\"ascii\">"
+            << id << "</DataArray>\n";
+    field << "  <DataArray type=\"Int32\" Name=\"coordinates_in_metres\" NumberOfTuples=\"1\" format=\"ascii\">1"
+          << "</DataArray>\n</FieldData>\n";
+    if (const auto grid = vtu.find("<UnstructuredGrid>"); grid != std::string::npos)
+      vtu.insert(grid + std::string("<UnstructuredGrid>").size(), "\n" + field.str());
     // Written beside the target and renamed: no half-written file on failure.
     const std::string tmp = path + ".part";
     {
-      std::ofstream os(tmp);
+      std::ofstream os(tmp, std::ios::binary);
       if (!os) throw ModelError("fem: cannot write " + path);
-      out.write_vtu(os);
+      os << vtu;
       if (!os) throw ModelError("fem: cannot write " + path);
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ModelError("fem: cannot write " + path);
@@ -221,6 +245,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   auto data = std::make_unique<SolutionData<dim>>();
   data->tria = &tria;
   data->degree = o.degree;
+  data->body_ids = mesh.body_ids();
+  data->geometry = mesh.geometry();
   data->fe = std::make_unique<FE_Q<dim>>(static_cast<unsigned>(o.degree));
   data->mapping = std::make_unique<MappingQ<dim>>(static_cast<unsigned>(o.degree));
   data->dof.reinit(tria);

@@ -813,8 +813,6 @@ Case load_case_string(const std::string& text, const std::string& source_name) {
   return build_case(parse_text(text, source_name));
 }
 
-namespace {
-/// Overlays `top` on `base`: tables merge key by key (recursively), any other value replaces the base's.
 void merge_into(toml::table& base, const toml::table& top) {
   for (const auto& [key, node] : top) {
     toml::table* base_table = base[key].as_table();
@@ -825,29 +823,41 @@ void merge_into(toml::table& base, const toml::table& top) {
   }
 }
 
-toml::table parse_case_file_at_depth(const std::string& path, int depth) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("", "cannot read case file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  toml::table root = parse_text(ss.str(), path);
+namespace {
+toml::table parse_case_file_at_depth(const std::string& path, int depth);
+
+/// Parsed text whose `[case] base` is relative to `folder`: the base's keys under this text's.
+toml::table parse_with_base(const std::string& text, const std::string& source_name,
+                            const std::filesystem::path& folder, int depth) {
+  toml::table root = parse_text(text, source_name);
   // [case] base = "other.toml": this file's keys overlay the other case file's (relative to this file's folder).
   toml::table* cs = root["case"].as_table();
   if (cs == nullptr || !cs->contains("base")) return root;
   const std::optional<std::string> base = (*cs)["base"].value<std::string>();
   if (!base) throw InputError("case.base", "must be the path of another case file");
   if (depth >= 8) throw InputError("case.base", "\"" + *base + "\": bases nest deeper than 8 (a cycle?)");
-  const std::filesystem::path base_path = std::filesystem::path(*base).is_absolute()
-                                              ? std::filesystem::path(*base)
-                                              : std::filesystem::path(path).parent_path() / *base;
+  const std::filesystem::path base_path =
+      std::filesystem::path(*base).is_absolute() ? std::filesystem::path(*base) : folder / *base;
   cs->erase("base");
   toml::table merged = parse_case_file_at_depth(base_path.string(), depth + 1);
   merge_into(merged, root);
   return merged;
 }
+
+toml::table parse_case_file_at_depth(const std::string& path, int depth) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("", "cannot read case file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_with_base(ss.str(), path, std::filesystem::path(path).parent_path(), depth);
+}
 } // namespace
 
 toml::table parse_case_file(const std::string& path) { return parse_case_file_at_depth(path, 0); }
+
+toml::table parse_case_text(const std::string& text, const std::string& folder) {
+  return parse_with_base(text, "case", folder, 0);
+}
 
 Case load_case_file(const std::string& path) {
   Case c = build_case(parse_case_file(path));

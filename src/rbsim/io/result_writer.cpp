@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "rbsim/io/inputs_output.hpp"
 #include "rbsim/io/life_output.hpp"
 
 #include "rbsim/core/constants.hpp"
@@ -139,7 +140,8 @@ static nlohmann::json energy_json(const EnergyLedger& e) {
 nlohmann::json summary_json(const Case& c, const Results& r) {
   nlohmann::json j;
   j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
-  j["rbsim_version"] = "0.1.0";
+  j["rbsim_version"] = RBSIM_VERSION;
+  j["inputs"]["as_used"] = inputs_used_json(c);
   if (!c.estimated.empty()) j["inputs"]["estimated"] = estimated_json(c.estimated);
   if (r.life) j["life"] = life_json(*r.life);
   if (r.quasi_static) {
@@ -440,9 +442,34 @@ std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossRe
   return os.str();
 }
 
+/// The FEM run in a few lines: mesh, solver, heat, the hottest body and surface, the probes.
+static std::string fem_console(const FemRun& f) {
+  std::string out =
+      fmt::format("fem ({} model): {} cells, {} dofs, {} CG iterations{}, mesh {:.1f} s, solve {:.1f} s; "
+                  "heat {:.2f} W from {}, energy imbalance {:.1e}\n",
+                  f.model, f.cells, f.dofs, f.cg_iterations,
+                  f.iterations.empty() ? "" : fmt::format(", {} viscosity iterations", f.iterations.size()), f.mesh_s,
+                  f.solve_s, f.heat_W, f.heat_model, f.energy_imbalance_relative);
+  for (const auto& [name, stats] : f.bodies)
+    out += fmt::format("  body {:<16} {:8.2f} .. {:8.2f} degC (mean {:.2f})\n", name, stats.min_K - 273.15,
+                       stats.max_K - 273.15, stats.mean_K - 273.15);
+  for (std::size_t k = 0; k < f.probe_names.size(); ++k)
+    out += fmt::format("  probe {:<15} {:8.2f} degC\n", f.probe_names[k], f.probes_K[k] - 273.15);
+  for (const std::string& w : f.warnings) out += "  warning: " + w + "\n";
+  return out;
+}
+
 std::string console_table(const Case& c, const Results& r) {
   std::string out = fmt::format("rbsim: case '{}' ({})\n", c.name, to_string(c.bearing.type));
   out += estimated_console(c.estimated);
+  {
+    // The lubricant as the models used it (the full echo: summary.json inputs.as_used).
+    const double T = c.operating.lubricant_temperature_K;
+    const double nu = c.lubricant.kinematic_viscosity_m2_per_s(T) * 1e6;
+    if (std::isfinite(nu))
+      out += fmt::format("lubricant {} at {:.1f} degC: {:.2f} cSt, alpha {:.2f} 1/GPa\n", c.lubricant.name, T - 273.15,
+                         nu, c.lubricant.pressure_viscosity_per_Pa(T) * 1e9);
+  }
   if (c.clearance)
     out += fmt::format("operating clearance {:.2f} um = unmounted {:.2f} - shaft fit {:.2f} - housing fit {:.2f} - "
                        "temperatures {:.2f} um\n",
@@ -480,6 +507,7 @@ std::string console_table(const Case& c, const Results& r) {
     for (const std::string& w : r.dynamics->warnings) out += "  warning: " + w + "\n";
   }
   if (r.ball_dynamics) out += ball_dynamics_console(*r.ball_dynamics);
+  if (r.fem) out += fem_console(*r.fem);
   if (!r.quasi_static) return out;
   const QuasiStaticResult& q = *r.quasi_static;
   if (!r.losses.empty()) out += "losses (primary model first):\n" + losses_table(r.losses);
@@ -509,15 +537,21 @@ std::string console_table(const Case& c, const Results& r) {
                      q.max_outer_pressure_Pa * 1e-9);
   out += fmt::format("  load zone half angle {:.1f} deg, cage speed {:.1f} rpm\n",
                      q.load_zone_half_angle_rad * rad_to_deg, q.cage_speed_rad_s / constants::rpm_to_rad_per_s);
-  out += fmt::format("  {:>4} {:>8} {:>10} {:>8} {:>10} {:>8} {:>9} {:>7} {:>9}\n", "el", "psi/deg", "Q_in/N",
-                     "a_in/deg", "Q_out/N", "a_out/deg", "p_out/GPa", "h_min/um", "lambda_o");
+  out += fmt::format("  {:>4} {:>3} {:>8} {:>10} {:>8} {:>10} {:>8} {:>9} {:>7} {:>8} {:>8}\n", "el", "row", "psi/deg",
+                     "Q_in/N", "a_in/deg", "Q_out/N", "a_out/deg", "p_out/GPa", "h_min/um", "lambda_i", "lambda_o");
   for (std::size_t i = 0; i < q.elements.size(); ++i) {
     const ElementReport& e = q.elements[i];
     if (!e.inner.loaded && !e.outer.loaded && q.elements.size() > 12) continue;
-    out += fmt::format("  {:>4} {:>8.1f} {:>10.2f} {:>8.2f} {:>10.2f} {:>8.2f} {:>9.3f} {:>7.3f} {:>9.2f}\n", i,
-                       e.azimuth_rad * rad_to_deg, e.inner.load_N, e.inner.contact_angle_rad * rad_to_deg,
-                       e.outer.load_N, e.outer.contact_angle_rad * rad_to_deg, e.outer.max_pressure_Pa * 1e-9,
-                       e.outer.film_min_m * 1e6, e.outer.lambda);
+    // the thinner film of the loaded contacts (an unloaded contact has no film)
+    double h_min = 0.0;
+    if (e.inner.loaded || e.outer.loaded)
+      h_min = std::min(e.inner.loaded ? e.inner.film_min_m : e.outer.film_min_m,
+                       e.outer.loaded ? e.outer.film_min_m : e.inner.film_min_m);
+    out += fmt::format(
+        "  {:>4} {:>3} {:>8.1f} {:>10.2f} {:>8.2f} {:>10.2f} {:>8.2f} {:>9.3f} {:>7.3f} {:>8.2f} {:>8.2f}\n", i, e.row,
+        e.azimuth_rad * rad_to_deg, e.inner.load_N, e.inner.contact_angle_rad * rad_to_deg, e.outer.load_N,
+        e.outer.contact_angle_rad * rad_to_deg, e.outer.max_pressure_Pa * 1e-9, h_min * 1e6, e.inner.lambda,
+        e.outer.lambda);
   }
   return out;
 }
@@ -567,28 +601,24 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(tmp, path);
 }
 
-void write_results(const std::filesystem::path& dir, const Case& c, const Results& r) {
-  const nlohmann::json summary = summary_json(c, r);
-  check_finite(summary, "");
-  const std::string json_text = summary.dump(2) + "\n";
-  std::string csv;
-  if (r.quasi_static) csv = elements_csv(c, *r.quasi_static, r.losses.empty() ? nullptr : &r.losses.front());
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
-  if (r.quasi_static) write_file_atomically(dir / "elements.csv", csv);
-  if (r.quasi_static) write_file_atomically(dir / "stiffness.csv", stiffness_csv(*r.quasi_static));
+std::vector<std::pair<std::string, std::string>> result_files(const Case& c, const Results& r) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (r.quasi_static) {
+    files.emplace_back("elements.csv",
+                       elements_csv(c, *r.quasi_static, r.losses.empty() ? nullptr : &r.losses.front()));
+    files.emplace_back("stiffness.csv", stiffness_csv(*r.quasi_static));
+  }
   if (r.thermal && r.thermal->transient)
-    write_file_atomically(dir / "thermal_history.csv", thermal_history_csv(*r.thermal, r.losses.front().total_W));
-  if (r.slip) write_file_atomically(dir / "slip_orbit.csv", slip_orbit_csv(*r.slip));
-  if (r.dynamics) write_file_atomically(dir / "dynamics_history.csv", dynamics_history_csv(*r.dynamics));
-  if (r.ball_dynamics) write_file_atomically(dir / "dynamics_history.csv", ball_dynamics_history_csv(*r.ball_dynamics));
-  if (!r.slip_series.empty()) write_file_atomically(dir / "slip_series.csv", slip_series_csv(r.slip_series));
+    files.emplace_back("thermal_history.csv", thermal_history_csv(*r.thermal, r.losses.front().total_W));
+  if (r.slip) files.emplace_back("slip_orbit.csv", slip_orbit_csv(*r.slip));
+  if (r.dynamics) files.emplace_back("dynamics_history.csv", dynamics_history_csv(*r.dynamics));
+  if (r.ball_dynamics) files.emplace_back("dynamics_history.csv", ball_dynamics_history_csv(*r.ball_dynamics));
+  if (!r.slip_series.empty()) files.emplace_back("slip_series.csv", slip_series_csv(r.slip_series));
   if (r.fem) {
     std::ostringstream os;
     os << std::setprecision(10) << "radius_m,T_degC\n";
     for (const auto& [radius, T] : r.fem->path) os << radius << "," << T - 273.15 << "\n";
-    if (!r.fem->path.empty()) write_file_atomically(dir / "fem_path.csv", os.str());
+    if (!r.fem->path.empty()) files.emplace_back("fem_path.csv", os.str());
     if (!r.fem->iterations.empty()) {
       std::ostringstream it;
       it << "iteration,power_W,max_change_K,inner_ring_mean_degC,balls_mean_degC,outer_ring_mean_degC";
@@ -601,10 +631,22 @@ void write_results(const std::filesystem::path& dir, const Case& c, const Result
         for (double T : step.probes_K) it << "," << T - 273.15;
         it << "\n";
       }
-      write_file_atomically(dir / "fem_iterations.csv", it.str());
+      files.emplace_back("fem_iterations.csv", it.str());
     }
-    if (c.fem.vtu) r.fem->solution->write_vtu((dir / "fem.vtu").string());
   }
+  return files;
+}
+
+void write_results(const std::filesystem::path& dir, const Case& c, const Results& r) {
+  const nlohmann::json summary = summary_json(c, r);
+  check_finite(summary, "");
+  const std::string json_text = summary.dump(2) + "\n";
+  const auto files = result_files(c, r);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
+  for (const auto& [name, content] : files) write_file_atomically(dir / name, content);
+  if (r.fem && c.fem.vtu) r.fem->solution->write_vtu((dir / "fem.vtu").string());
   write_file_atomically(dir / "summary.json", json_text);
 }
 

@@ -2,6 +2,8 @@
 // Results -> summary.json, elements.csv and a console table. Every file is written whole or not at all.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,9 @@ std::string dynamics_history_csv(const DynamicsRun& d);
 /// Side-by-side table of loss models (one column per model).
 std::string losses_table(const std::vector<LossReport>& reports);
 std::string console_table(const Case& c, const Results& r);
+
+/// The CSV files of a run (name, content), in writing order; summary.json and fem.vtu are not among them.
+std::vector<std::pair<std::string, std::string>> result_files(const Case& c, const Results& r);
 
 /// Writes summary.json (+ elements.csv) into dir atomically (temporary files renamed into place).
 /// Throws ModelError if any value is not finite: nothing is written then.

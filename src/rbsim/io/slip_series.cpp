@@ -131,9 +131,13 @@ std::string slip_series_csv(const std::vector<SlipSeriesRow>& rows) {
   for (const SlipSeriesRow& r : rows) {
     const SlipSample& s = r.sample;
     os << s.time_s << "," << s.inner_speed_rad_s / constants::rpm_to_rad_per_s << "," << s.oil_temperature_K - 273.15
-       << "," << r.load.magnitude_N << "," << r.load.azimuth_rad * 180.0 / constants::pi << "," << r.cage_slip << ","
-       << r.roller_slip_min << "," << r.roller_slip_max << "," << r.load_zone_half_angle_rad * 180.0 / constants::pi
-       << "," << (!r.ok ? "failed" : (r.stationary ? "stationary" : "ok")) << ",";
+       << ",";
+    if (r.ok)
+      os << r.load.magnitude_N << "," << r.load.azimuth_rad * 180.0 / constants::pi << "," << r.cage_slip << ","
+         << r.roller_slip_min << "," << r.roller_slip_max << "," << r.load_zone_half_angle_rad * 180.0 / constants::pi;
+    else
+      os << ",,,,,"; // a failed sample's results are empty, never numbers
+    os << "," << (!r.ok ? "failed" : (r.stationary ? "stationary" : "ok")) << ",";
     std::string e = r.error;
     for (char& ch : e)
       if (ch == ',' || ch == '\n' || ch == '"') ch = ';';

@@ -1,14 +1,21 @@
 #include "rbsim/io/study.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <thread>
 
+#include "rbsim/core/progress.hpp"
+
+#include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/result_writer.hpp"
+#include "rbsim/io/scalar_outputs.hpp"
 #include "rbsim/io/toml_edit.hpp"
 
 namespace rbsim {
@@ -51,8 +58,17 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
   const toml::table* study = root["study"].as_table();
   if (study == nullptr) throw InputError("study", "must be a table with the arrays 'variant' and 'operating'");
   for (const auto& [k, v] : *study)
-    if (k.str() != "variant" && k.str() != "operating")
-      throw InputError("study." + std::string(k.str()), "is not a study key (variant, operating)");
+    if (k.str() != "variant" && k.str() != "operating" && k.str() != "analyses")
+      throw InputError("study." + std::string(k.str()), "is not a study key (variant, operating, analyses)");
+  // study.analyses: what each pair runs; the default is the slip analysis (its orbit table).
+  toml::array analyses{"slip"};
+  if (study->contains("analyses")) {
+    const toml::array* given = (*study)["analyses"].as_array();
+    if (given == nullptr || given->empty() || !given->is_homogeneous(toml::node_type::string))
+      throw InputError("study.analyses", "must be a non-empty array of analysis names");
+    analyses = *given;
+  }
+  const bool slip_only = analyses.size() == 1 && analyses[0].value<std::string>() == "slip";
   const std::vector<StudyEntry> variants = read_entries(*study, "variant"),
                                 operating = read_entries(*study, "operating");
   // Build every case first: a bad key in any entry is an input error before anything runs.
@@ -66,7 +82,7 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
       for (const StudyEntry* e : {&v, &o})
         for (const auto& [key, value] : e->set)
           value.visit([&](const auto& node) { set_at(t, std::string(key.str()), node, "study"); });
-      set_at(t, "case.analyses", toml::array{"slip"}, "study");
+      set_at(t, "case.analyses", analyses, "study");
       try {
         cases.push_back(load_case_table(t));
       } catch (const InputError& err) {
@@ -77,13 +93,20 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
       p.operating = o.name;
       points.push_back(std::move(p));
     }
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, finished{0};
+  const std::shared_ptr<ProgressSink> progress = current_progress_sink();
   const auto work = [&] {
     for (std::size_t i = next++; i < points.size(); i = next++) {
       try {
-        points[i].run = run_slip(cases[i]);
+        if (slip_only) {
+          points[i].run = run_slip(cases[i]);
+        } else {
+          const Results r = run_case(cases[i]);
+          points[i].outputs = scalar_outputs(summary_json(cases[i], r));
+        }
         points[i].ok = true;
       } catch (const std::exception& e) { points[i].error = e.what(); }
+      report_progress(progress, "study", ++finished, points.size());
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -93,13 +116,43 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
   return points;
 }
 
+namespace {
+/// A study of other analyses: variant, operating, status, error and every scalar result (as sweep.csv).
+std::string outputs_csv(const std::vector<StudyPoint>& points) {
+  std::set<std::string> columns;
+  for (const StudyPoint& p : points)
+    for (const auto& [k, v] : p.outputs) columns.insert(k);
+  std::ostringstream os;
+  os << std::setprecision(17) << "variant,operating,status,error";
+  for (const std::string& c : columns) os << "," << c;
+  os << "\n";
+  for (const StudyPoint& p : points) {
+    os << csv_text(p.variant) << "," << csv_text(p.operating) << "," << (p.ok ? "ok" : "failed") << ","
+       << csv_text(p.error);
+    for (const std::string& c : columns) {
+      os << ",";
+      const auto it = p.outputs.find(c);
+      if (p.ok && it != p.outputs.end() && std::isfinite(it->second)) os << it->second;
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+} // namespace
+
 std::string study_summary_csv(const std::vector<StudyPoint>& points) {
+  for (const StudyPoint& p : points)
+    if (!p.outputs.empty()) return outputs_csv(points);
   std::ostringstream os;
   os << std::setprecision(8)
      << "variant,operating,radial_load_N,load_azimuth_deg,cage_slip,roller_slip_min,roller_slip_max,"
         "load_zone_half_angle_deg,harris_cage_slip,harris_roller_slip_min,harris_roller_slip_max,status,error\n";
   const double deg = 180.0 / constants::pi;
   for (const StudyPoint& p : points) {
+    if (!p.ok) { // a failed pair's results are empty, never numbers
+      os << csv_text(p.variant) << "," << csv_text(p.operating) << ",,,,,,,,,,failed," << csv_text(p.error) << "\n";
+      continue;
+    }
     const SlipResult& r = p.run.result;
     os << csv_text(p.variant) << "," << csv_text(p.operating) << "," << p.run.load.magnitude_N << ","
        << p.run.load.azimuth_rad * deg << "," << r.cage_slip << "," << r.roller_slip_min << "," << r.roller_slip_max

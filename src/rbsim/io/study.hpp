@@ -1,6 +1,7 @@
 #pragma once
 // Design studies of the slip model (docs/case-file.md, [study]): a case with named variants (bearing, cage, oil,
 // clearance changes) run at named operating points, each pair giving its roller-slip-vs-azimuth table.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct StudyPoint {
   std::string variant, operating;
   bool ok = false;
   std::string error;
-  SlipRun run;
+  SlipRun run;                           ///< the slip study (default)
+  std::map<std::string, double> outputs; ///< study.analyses other than slip: every scalar result (scalar_outputs)
 };
 
 /// True if the parsed case has a [study] table.

@@ -13,8 +13,11 @@
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/progress.hpp"
 #include "rbsim/core/units.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/result_writer.hpp"
+#include "rbsim/io/scalar_outputs.hpp"
 #include "rbsim/io/toml_edit.hpp"
 
 namespace rbsim {
@@ -34,47 +37,11 @@ void set_value(toml::table& t, const std::string& key, const std::string& value,
     set_at(t, key, value, "--vary");
 }
 
-std::map<std::string, double> main_outputs(const Results& r) {
-  std::map<std::string, double> o;
-  if (r.quasi_static) {
-    const QuasiStaticResult& q = *r.quasi_static;
-    o["quasi_static.max_inner_load_N"] = q.max_inner_load_N;
-    o["quasi_static.max_outer_load_N"] = q.max_outer_load_N;
-    o["quasi_static.max_inner_pressure_Pa"] = q.max_inner_pressure_Pa;
-    o["quasi_static.max_outer_pressure_Pa"] = q.max_outer_pressure_Pa;
-    o["quasi_static.radial_displacement_m"] = q.radial_displacement_m;
-    o["quasi_static.axial_displacement_m"] = q.axial_displacement_m;
-    o["quasi_static.cage_speed_rpm"] = q.cage_speed_rad_s / constants::rpm_to_rad_per_s;
-    double film = std::numeric_limits<double>::infinity();
-    for (const ElementReport& e : q.elements)
-      for (const ContactReport* k : {&e.inner, &e.outer})
-        if (k->loaded && k->film_min_m > 0.0) film = std::min(film, k->film_min_m);
-    if (std::isfinite(film)) o["quasi_static.min_film_m"] = film;
-  }
-  if (!r.losses.empty()) {
-    const LossReport& l = r.losses.front();
-    o["losses.total_W"] = l.total_W;
-    o["losses.torque_Nm"] = l.torque_Nm;
-    for (const auto& [k, v] : l.by_source_W) o["losses.by_source_W." + k] = v;
-  }
-  if (r.thermal)
-    for (std::size_t i = 0; i < r.thermal->names.size(); ++i)
-      o["thermal.temperatures_degC." + r.thermal->names[i]] = r.thermal->T_degC.back()[i];
-  if (r.fem) {
-    const FemRun& f = *r.fem;
-    if (f.model != "rig") {
-      o["fem.max_temperatures_degC.outer_raceway"] = f.surfaces.at("outer_raceway").max_K - 273.15;
-      o["fem.max_temperatures_degC.outer_ring_surface"] = f.surfaces.at("outer_surface").max_K - 273.15;
-      o["fem.max_temperatures_degC.needles"] = f.bodies.at("needles").max_K - 273.15;
-      o["fem.max_temperatures_degC.shaft_surface"] = f.surfaces.at("shaft_surface").max_K - 273.15;
-    } else {
-      o["fem.iterations"] = static_cast<double>(f.iterations.size());
-    }
-    for (std::size_t k = 0; k < f.probe_names.size(); ++k)
-      o["fem.probes_degC." + f.probe_names[k]] = f.probes_K[k] - 273.15;
-    o["fem.heat_W"] = f.heat_W;
-  }
-  return o;
+/// The number of an axis value (the point holds the case-file text).
+double point_number(const SweepAxis& axis, const std::string& value) {
+  for (std::size_t k = 0; k < axis.values.size(); ++k)
+    if (axis.values[k] == value) return axis.numbers[k];
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 } // namespace
@@ -83,8 +50,7 @@ SweepAxis parse_sweep_axis(const std::string& spec, const toml::table& base) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--vary", "\"" + spec + "\" is not KEY=START:STOP:COUNT[ UNIT]");
-  SweepAxis axis;
-  axis.key = spec.substr(0, eq);
+  const std::string key = spec.substr(0, eq);
   std::string range = spec.substr(eq + 1);
   std::string unit;
   const auto space = range.find(' ');
@@ -102,6 +68,17 @@ SweepAxis parse_sweep_axis(const std::string& spec, const toml::table& base) {
   } catch (const std::invalid_argument& e) { throw InputError("--vary", "\"" + spec + "\": " + e.what()); }
   if (!(count_d >= 1.0 && count_d <= 1e6 && count_d == std::floor(count_d)))
     throw InputError("--vary", "\"" + spec + "\": COUNT must be an integer in [1, 1e6]");
+  const int count = static_cast<int>(count_d);
+  std::vector<double> numbers;
+  for (int k = 0; k < count; ++k) numbers.push_back(count == 1 ? start : start + (stop - start) * k / (count - 1));
+  return make_sweep_axis(key, numbers, unit, base);
+}
+
+SweepAxis make_sweep_axis(const std::string& key, const std::vector<double>& numbers, std::string unit,
+                          const toml::table& base) {
+  SweepAxis axis;
+  axis.key = key;
+  if (numbers.empty()) throw InputError("--vary", "\"" + key + "\" has no values");
   toml::table copy = base;
   const toml::node* existing = node_at(copy, axis.key);
   if (existing == nullptr) throw InputError(axis.key, "--vary names a key that the case does not set");
@@ -117,28 +94,68 @@ SweepAxis parse_sweep_axis(const std::string& spec, const toml::table& base) {
     unit = text.substr(i);
     while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
   }
-  const int count = static_cast<int>(count_d);
-  for (int k = 0; k < count; ++k) {
-    const double v = count == 1 ? start : start + (stop - start) * k / (count - 1);
+  axis.unit = dimensionless ? std::string() : unit;
+  axis.numbers = numbers;
+  for (double v : numbers) {
+    if (!std::isfinite(v)) throw InputError("--vary", "\"" + key + "\": a value is not finite");
     axis.values.push_back(dimensionless ? number_text(v) : number_text(v) + " " + unit);
   }
   return axis;
 }
 
-std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads) {
+std::string SweepAxis::column() const {
+  if (unit.empty()) return key;
+  std::string suffix;
+  for (char ch : unit) {
+    if (std::isalnum(static_cast<unsigned char>(ch)) != 0)
+      suffix += ch;
+    else if (ch == '/')
+      suffix += "_per_";
+    else if (ch == '^')
+      suffix += "";
+    else if (!suffix.empty() && suffix.back() != '_')
+      suffix += '_';
+  }
+  while (!suffix.empty() && suffix.back() == '_') suffix.pop_back();
+  return key + "_" + suffix;
+}
+
+std::size_t sweep_size(const std::vector<SweepAxis>& axes) {
   std::size_t total = 1;
-  for (const SweepAxis& a : axes) total *= a.values.size();
+  for (const SweepAxis& a : axes) {
+    if (a.values.empty()) throw InputError(a.key, "--vary axis has no values");
+    if (total > max_sweep_points / a.values.size())
+      throw InputError("--vary", "the grid has more than " + std::to_string(max_sweep_points) +
+                                     " points: split the study (rbsim.distributed runs large ones on a cluster)");
+    total *= a.values.size();
+  }
+  return total;
+}
+
+std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads) {
+  return run_sweep_range(base, axes, 0, sweep_size(axes), threads);
+}
+
+std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vector<SweepAxis>& axes, std::size_t first,
+                                        std::size_t count, unsigned threads) {
+  const std::size_t size = sweep_size(axes);
+  if (first > size || count > size - first)
+    throw InputError("--vary", "points " + std::to_string(first) + " + " + std::to_string(count) +
+                                   " lie outside the grid of " + std::to_string(size));
+  const std::size_t total = count;
   std::vector<SweepPoint> points(total);
   for (std::size_t p = 0; p < total; ++p) {
-    std::size_t rest = p;
+    std::size_t rest = first + p;
     points[p].values.resize(axes.size());
     for (std::size_t a = axes.size(); a-- > 0;) {
       points[p].values[a] = axes[a].values[rest % axes[a].values.size()];
       rest /= axes[a].values.size();
     }
   }
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, finished{0};
+  const std::shared_ptr<ProgressSink> progress = current_progress_sink();
   const auto worker = [&]() {
+    const ProgressScope silent(ProgressCallback{}); // the points' own stages do not report: the sweep does
     for (std::size_t p = next++; p < total; p = next++) {
       SweepPoint& pt = points[p];
       try {
@@ -148,12 +165,14 @@ std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<Swe
           set_value(t, axes[a].key, pt.values[a], n != nullptr && n->is_number());
         }
         const Case c = load_case_table(t);
-        pt.outputs = main_outputs(run_case(c));
+        const Results r = run_case(c);
+        pt.outputs = scalar_outputs(summary_json(c, r));
         pt.ok = true;
       } catch (const std::exception& e) {
         pt.ok = false;
         pt.error = e.what();
       }
+      report_progress(progress, "sweep", ++finished, total);
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -177,13 +196,13 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
     return out + "\"";
   };
   std::ostringstream os;
-  os << std::setprecision(10);
-  for (const SweepAxis& a : axes) os << a.key << ",";
+  os << std::setprecision(17); // exact round trip: the Python data frame holds what was computed
+  for (const SweepAxis& a : axes) os << a.column() << ",";
   os << "status,error";
   for (const std::string& c : columns) os << "," << c;
   os << "\n";
   for (const SweepPoint& p : points) {
-    for (const std::string& v : p.values) os << quoted(v) << ",";
+    for (std::size_t a = 0; a < axes.size(); ++a) os << number_text(point_number(axes[a], p.values[a])) << ",";
     os << (p.ok ? "ok" : "failed") << "," << (p.ok ? "" : quoted(p.error));
     for (const std::string& c : columns) {
       const auto it = p.outputs.find(c);

@@ -12,11 +12,18 @@ namespace rbsim {
 
 struct SweepAxis {
   std::string key;                 ///< dotted case-file key, e.g. operating.outer_ring_speed
+  std::string unit;                ///< as written ("rpm"); empty for a dimensionless key
+  std::vector<double> numbers;     ///< the values in `unit`
   std::vector<std::string> values; ///< case-file values, e.g. "4000 rpm"
+  /// The CSV column: the key with its unit, e.g. operating.outer_ring_speed_rpm.
+  [[nodiscard]] std::string column() const;
 };
 
 /// Parses "key=start:stop:count[ unit]". Without a unit the unit of the key's value in `base` is used.
 SweepAxis parse_sweep_axis(const std::string& spec, const toml::table& base);
+/// An axis of given values (Python's rbsim.sweep); checked as parse_sweep_axis checks a range.
+SweepAxis make_sweep_axis(const std::string& key, const std::vector<double>& numbers, std::string unit,
+                          const toml::table& base);
 
 struct SweepPoint {
   std::vector<std::string> values; ///< one per axis
@@ -25,10 +32,23 @@ struct SweepPoint {
   std::map<std::string, double> outputs;
 };
 
-/// Runs the cartesian product of the axes on `threads` workers (0: all cores).
-std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads = 0);
+/// The scalar outputs of one point (every number of its summary.json, scalar_outputs()).
+using SweepOutputs = std::map<std::string, double>;
 
-/// CSV text: axis columns, status, error, then every output column that any point produced.
+/// The most points one sweep may have (a grid beyond it is refused before any point runs).
+inline constexpr std::size_t max_sweep_points = 10'000'000;
+
+/// The number of points of the cartesian product; InputError above max_sweep_points.
+std::size_t sweep_size(const std::vector<SweepAxis>& axes);
+
+/// Runs the cartesian product of the axes on `threads` workers (0: all cores). The last axis varies fastest.
+std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads = 0);
+/// Points first .. first + count - 1 of the product (rbsim.distributed runs a sweep in such chunks).
+std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vector<SweepAxis>& axes, std::size_t first,
+                                        std::size_t count, unsigned threads = 0);
+
+/// CSV text: axis columns (numbers, the unit in the header), status, error, then every output column that any point
+/// produced; a failed point's output cells are empty.
 std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points);
 
 } // namespace rbsim
