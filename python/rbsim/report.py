@@ -187,6 +187,11 @@ def flatten(node, prefix: str = "") -> list[tuple[str, object]]:
     return rows
 
 
+def warnings_html(node: dict) -> list[str]:
+    """The warnings a stage reported (its `warnings` list), one line each."""
+    return [f"<p class='warn'>warning: {html.escape(str(w))}</p>" for w in node.get("warnings", []) or []]
+
+
 def scalar_table(node: dict, skip: tuple = ()) -> str:
     rows = [(k, v) for k, v in flatten(node) if not any(k.startswith(s) for s in skip)]
     return table(rows, ("quantity", "value"))
@@ -333,8 +338,7 @@ def losses_section(r: Report, s: dict) -> None:
             ax.set_title(key.replace("_W", "").replace("_", " "))
             ax.grid(axis="x", alpha=0.3)
         parts.append(r.figure(fig, "losses"))
-    for w in losses.get("warnings", []) or []:
-        parts.append(f"<p class='warn'>warning: {html.escape(str(w))}</p>")
+    parts += warnings_html(losses)
     comparison = losses.get("comparison")
     if isinstance(comparison, list) and comparison:
         rows = [(c.get("model", ""), c.get("total_W", float("nan")), c.get("torque_Nm", float("nan")))
@@ -355,8 +359,7 @@ def life_section(r: Report, s: dict) -> None:
     parts = [table(rows, ("quantity", "value"))]
     if unlimited:
         parts.append(f"<p class='note'>unlimited: {html.escape(json.dumps(unlimited))}</p>")
-    for w in life.get("warnings", []) or []:
-        parts.append(f"<p class='warn'>warning: {html.escape(str(w))}</p>")
+    parts += warnings_html(life)
     r.section("life", "Rating life and static safety", parts)
 
 
@@ -402,8 +405,7 @@ def thermal_section(r: Report, s: dict, directory: str) -> None:
             ax.legend(fontsize=7)
             ax.grid(alpha=0.3)
             parts.append(r.figure(fig, "coupling"))
-    for w in th.get("warnings", []) or []:
-        parts.append(f"<p class='warn'>warning: {html.escape(str(w))}</p>")
+    parts += warnings_html(th)
     r.section("thermal", "Temperatures (network)", parts)
 
 
@@ -444,6 +446,7 @@ def fem_section(r: Report, s: dict, directory: str) -> None:
     probes = fem.get("probes_degC")
     if isinstance(probes, dict) and probes:
         parts.append("<h3>Probes</h3>" + table(list(probes.items()), ("probe", "T [degC]")))
+    parts += warnings_html(fem)
     parts.append("<h3>Summary</h3>" + scalar_table(fem, skip=("probes_degC",)))
     r.section("fem", "Temperature field (FEM)", parts)
 
