@@ -230,6 +230,7 @@ def inputs_section(r: Report, s: dict) -> None:
                           table([(k[len(group) + 1:], v) for k, v in members], ("input", "value"),
                                 {k[len(group) + 1:] for k, _ in members if k in marked}) + "</div>")
         parts.append("<div class='groups'>" + "".join(groups) + "</div>")
+    parts += warnings_html(inputs)  # e.g. a static safety below 1
     if estimated:
         rows = [(key, e.get("value", ""), e.get("rule", "")) for key, e in estimated.items() if isinstance(e, dict)]
         parts.append("<h3>Estimated inputs</h3>" + table(rows, ("key", "value", "rule")))
