@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RBSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(RBSIM_BUILD_TESTS "Build the tests" ON)
 option(RBSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(RBSIM_FUZZ "Build the libFuzzer target tests/fuzz (clang; preset fuzz)" OFF)
 set(RBSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH "Debian's python3 (with numpy/scipy) for reference scripts")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -56,6 +57,8 @@ add_library(rbsim
   src/rbsim/core/newton.cpp
   src/rbsim/core/database.cpp
   src/rbsim/core/progress.cpp
+  src/rbsim/core/text_file.cpp
+  src/rbsim/core/workers.cpp
   src/rbsim/materials/material.cpp
   src/rbsim/lubricant/lubricant.cpp
   src/rbsim/geometry/bearing_geometry.cpp
@@ -126,6 +129,9 @@ add_library(rbsim
   src/rbsim/io/case_run.cpp
   src/rbsim/io/examples.cpp
   src/rbsim/io/inputs_output.cpp
+  src/rbsim/io/operating_bounds.cpp
+  src/rbsim/io/result_folder.cpp
+  src/rbsim/io/sweep_journal.cpp
   ${RBSIM_EMBEDDED}
   ${RBSIM_EMBEDDED_EXAMPLES})
 add_library(rbsim::rbsim ALIAS rbsim)

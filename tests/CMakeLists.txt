@@ -128,3 +128,19 @@ if(RBSIM_BUILD_PYTHON)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "RBSIM_BUILD_DIR=${CMAKE_BINARY_DIR}")
   endforeach()
 endif()
+add_test(NAME cli.unbreakable
+         COMMAND ${RBSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/unbreakable_tests.py $<TARGET_FILE:rbsim_cli>
+                 ${CMAKE_SOURCE_DIR}/examples)
+
+# The fuzz target of the case parser (tests/fuzz): replayed over the examples, the regression corpus and fixed
+# mutations in every test run; under libFuzzer with the "fuzz" preset (clang, docs/reliability.md).
+add_executable(fuzz_case_replay fuzz/fuzz_case.cpp fuzz/fuzz_case_replay.cpp)
+target_link_libraries(fuzz_case_replay PRIVATE rbsim rbsim_warnings)
+file(GLOB RBSIM_FUZZ_CORPUS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/*)
+add_test(NAME fuzz.case_parser_replay COMMAND fuzz_case_replay 300 ${RBSIM_EXAMPLE_FILES} ${RBSIM_FUZZ_CORPUS})
+if(RBSIM_FUZZ)
+  add_executable(fuzz_case fuzz/fuzz_case.cpp)
+  target_compile_options(fuzz_case PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_case PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_case PRIVATE rbsim)
+endif()

@@ -1,4 +1,5 @@
 // rbsim command line: run, check and example. No physics here; exit codes 0 ok, 2 input error, 3 model/solver error.
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -19,13 +20,16 @@
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/workers.hpp"
 #include "rbsim/io/case_loader.hpp"
 #include "rbsim/io/case_run.hpp"
 #include "rbsim/io/examples.hpp"
+#include "rbsim/io/result_folder.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/slip_series.hpp"
 #include "rbsim/io/study.hpp"
 #include "rbsim/io/sweep.hpp"
+#include "rbsim/io/sweep_journal.hpp"
 
 namespace {
 
@@ -67,6 +71,17 @@ int run_command(const std::string& case_path, const std::string& out_dir, bool q
   const std::filesystem::path dir =
       out_dir.empty() ? std::filesystem::path("results") / run.c.name : std::filesystem::path(out_dir);
   rbsim::write_run(dir, run);
+  // A series or study in which nothing could be computed is a failure (exit 3), as an all-failed sweep: a script
+  // must not take its table for results.
+  const auto all_failed = [](const auto& rows) {
+    return !rows.empty() && std::none_of(rows.begin(), rows.end(), [](const auto& row) { return row.ok; });
+  };
+  if (all_failed(run.results.slip_series) || all_failed(run.study_points)) {
+    std::cerr << "rbsim: every " << (run.study ? "pair of the study" : "sample of the series")
+              << " failed; the first error: "
+              << (run.study ? run.study_points.front().error : run.results.slip_series.front().error) << "\n";
+    return exit_model_error;
+  }
   if (!quiet)
     std::cout << (run.study ? study_console(run) : rbsim::console_table(run.c, run.results)) << "results written to "
               << dir.string() << "/\n";
@@ -90,23 +105,35 @@ int compare_losses_command(const std::string& case_path) {
 }
 
 int sweep_command(const std::string& case_path, const std::vector<std::string>& vary, const std::string& out_dir,
-                  unsigned threads, bool quiet) {
+                  unsigned threads, bool quiet, bool resume) {
+  if (threads > rbsim::max_worker_threads)
+    throw rbsim::InputError("--threads", std::to_string(threads) + " is more than " +
+                                             std::to_string(rbsim::max_worker_threads) + " worker threads");
   const toml::table base = rbsim::parse_case_file(case_path);
   const rbsim::Case c = rbsim::load_case_table(base); // the base case must be valid itself
   std::vector<rbsim::SweepAxis> axes;
   for (const std::string& v : vary) axes.push_back(rbsim::parse_sweep_axis(v, base));
-  const auto points = [&] {
-    const rbsim::ProgressScope progress(quiet ? rbsim::ProgressCallback{} : rbsim::cli::progress_line());
-    auto p = rbsim::run_sweep(base, axes, threads);
-    rbsim::cli::finish_progress_line();
-    return p;
-  }();
+  (void)rbsim::sweep_size(axes); // a grid too large is refused before anything is created
   const std::filesystem::path dir =
       out_dir.empty() ? std::filesystem::path("results") / c.name : std::filesystem::path(out_dir);
+  // The results folder is checked (and debris of a killed run cleaned) before the first point; the journal of
+  // finished points lives in it until the sweep's table replaces the folder as a whole.
+  rbsim::ResultFolder folder(dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw rbsim::InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
-  rbsim::write_file_atomically(dir / "sweep.csv", rbsim::sweep_csv(axes, points));
+  const auto points = [&] {
+    rbsim::SweepJournal journal(dir / "sweep.journal.jsonl", rbsim::sweep_fingerprint(base, axes), resume);
+    if (resume && !quiet) std::cerr << "rbsim: resuming: " << journal.done().size() << " points already computed\n";
+    const rbsim::ProgressScope progress(quiet ? rbsim::ProgressCallback{} : rbsim::cli::progress_line());
+    auto p = rbsim::run_sweep(
+        base, axes, threads, [&journal](std::size_t i, const rbsim::SweepPoint& pt) { journal.append(i, pt); },
+        &journal.done());
+    rbsim::cli::finish_progress_line();
+    return p;
+  }();
+  rbsim::write_file_atomically(folder.staging() / "sweep.csv", rbsim::sweep_csv(axes, points));
+  folder.commit();
   std::size_t failed = 0;
   for (const auto& p : points) failed += p.ok ? 0 : 1;
   std::cout << "rbsim: sweep of '" << c.name << "': " << points.size() << " points, " << failed
@@ -200,6 +227,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", out_dir, "output directory (default results/<case name>/)");
   sweep->add_option("--threads", threads, "worker threads (default: all cores)");
   sweep->add_flag("--quiet,-q", quiet, "no progress");
+  bool resume = false;
+  sweep->add_flag("--resume", resume, "continue a killed sweep from its journal (same case and axes)");
   CLI::App* example = app.add_subcommand("example", "print a shipped example case (no name: list them)");
   example->add_option("name", example_name, "example name");
   example->add_option("--to", example_to, "write the case, its bases and its series files into this directory");
@@ -215,7 +244,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return run_command(case_path, out_dir, quiet, with_report);
     if (check->parsed()) return check_command(case_path);
     if (compare->parsed()) return compare_losses_command(case_path);
-    if (sweep->parsed()) return sweep_command(case_path, vary, out_dir, threads, quiet);
+    if (sweep->parsed()) return sweep_command(case_path, vary, out_dir, threads, quiet, resume);
     if (example->parsed()) return example_command(example_name, example_to);
     if (report->parsed()) return report_command(results_dir);
   } catch (const rbsim::InputError& e) {

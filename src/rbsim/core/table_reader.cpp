@@ -156,8 +156,33 @@ std::optional<double> TableReader::optional_number(std::string_view key) {
 long long TableReader::integer(std::string_view key) {
   const toml::node& n = node(key);
   const auto* i = n.as_integer();
-  if (i == nullptr) throw InputError(key_path(key), node_text(n) + " is not an integer");
+  if (i == nullptr) {
+    const auto* f = n.as_floating_point();
+    if (f != nullptr && std::isfinite(f->get()) && f->get() == std::floor(f->get()) && std::abs(f->get()) < 1e15)
+      throw InputError(key_path(key), node_text(n) + " is written as a floating-point number; write the integer " +
+                                          std::to_string(static_cast<long long>(f->get())) +
+                                          " without a decimal "
+                                          "point or exponent");
+    throw InputError(key_path(key), node_text(n) + " is not an integer");
+  }
+  constexpr long long limit = 2147483647LL;
+  if (i->get() > limit || i->get() < -limit)
+    throw InputError(key_path(key), node_text(n) + " is outside the range of an integer key (|n| <= 2147483647)");
   return i->get();
+}
+
+double TableReader::absolute_temperature(std::string_view key, double min_K, double max_K) {
+  const double T = quantity(key, units::dim::temperature);
+  const auto in_degC = [](double K) { return std::to_string(static_cast<long long>(std::lround(K - 273.15))); };
+  if (!(T > 0.0)) throw InputError(key_path(key), shown(key) + " is at or below absolute zero (0 K)");
+  if (!(T >= min_K && T <= max_K))
+    throw InputError(key_path(key), shown(key) + " is outside " + in_degC(min_K) + ".." + in_degC(max_K) +
+                                        " degC, the range of the models that use it");
+  return T;
+}
+
+double TableReader::absolute_temperature_or(std::string_view key, double min_K, double max_K, double default_K) {
+  return has(key) ? absolute_temperature(key, min_K, max_K) : default_K;
 }
 
 long long TableReader::integer_or(std::string_view key, long long default_value) {

@@ -33,8 +33,13 @@ public:
   double number_or(std::string_view key, double default_value);
   std::optional<double> optional_number(std::string_view key);
 
+  /// An integer key, range-checked before any conversion: |value| <= 2^31 - 1 (every integer key is an int).
   long long integer(std::string_view key);
   long long integer_or(std::string_view key, long long default_value);
+
+  /// An absolute temperature (above 0 K) inside [min_K, max_K], the range its model holds; InputError naming the key.
+  double absolute_temperature(std::string_view key, double min_K, double max_K);
+  double absolute_temperature_or(std::string_view key, double min_K, double max_K, double default_K);
 
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string default_value);

@@ -9,15 +9,27 @@
 
 namespace rbsim::units {
 
+namespace {
+constexpr int max_exponent = 12; ///< of a unit after '^', and of every base dimension in a parsed unit
+
+int checked_exponent(long long e) {
+  if (e < -max_exponent || e > max_exponent)
+    throw std::invalid_argument("the unit's powers exceed " + std::to_string(max_exponent));
+  return static_cast<int>(e);
+}
+} // namespace
+
 Dimension operator*(const Dimension& a, const Dimension& b) {
   Dimension r;
-  for (std::size_t i = 0; i < r.exponent.size(); ++i) r.exponent[i] = a.exponent[i] + b.exponent[i];
+  for (std::size_t i = 0; i < r.exponent.size(); ++i)
+    r.exponent[i] = checked_exponent(static_cast<long long>(a.exponent[i]) + b.exponent[i]);
   return r;
 }
 
 Dimension pow(const Dimension& a, int n) {
   Dimension r;
-  for (std::size_t i = 0; i < r.exponent.size(); ++i) r.exponent[i] = a.exponent[i] * n;
+  for (std::size_t i = 0; i < r.exponent.size(); ++i)
+    r.exponent[i] = checked_exponent(static_cast<long long>(a.exponent[i]) * n);
   return r;
 }
 
@@ -197,6 +209,11 @@ private:
       const char* end = text_.data() + text_.size();
       auto [ptr, ec] = std::from_chars(begin, end, n);
       if (ec != std::errc{}) throw std::invalid_argument("exponent after '^' must be an integer");
+      // No unit of a bearing model needs more than a few powers; large exponents would overflow the dimension's
+      // integer exponents (and "(m^3)^-1431655765" would wrap round to a length).
+      if (n < -max_exponent || n > max_exponent)
+        throw std::invalid_argument("exponent after '^' must lie in [-" + std::to_string(max_exponent) + ", " +
+                                    std::to_string(max_exponent) + "]");
       pos_ += static_cast<std::size_t>(ptr - begin);
       base.factor = std::pow(base.factor, n);
       base.dimension = pow(base.dimension, n);

@@ -156,6 +156,21 @@ void validate(BearingGeometry& g) {
     throw InputError("bearing.radial_clearance", mm(g.radial_clearance_m) + " is an impossible interference");
   if (!ball && -g.radial_clearance_m >= 0.5 * g.element_diameter_m)
     throw InputError("bearing.radial_clearance", mm(g.radial_clearance_m) + " is an impossible interference");
+  // Clearance beyond what the raceways can hold: a ball's free contact angle (cos a0 = 1 - P_d / (2 A)) passes
+  // 60 deg at P_d = A, the groove-centre distance - far beyond any ISO 5753 group (C5 of a 1 m bore is 0.6 % of
+  // D_w). Rollers: a clearance of a tenth of the roller diameter leaves no load zone worth the name.
+  if (ball && g.radial_clearance_m > g.groove_centre_distance_m())
+    throw InputError("bearing.radial_clearance",
+                     mm(g.radial_clearance_m) + " exceeds the groove-centre distance " +
+                         mm(g.groove_centre_distance_m()) +
+                         " ((f_i + f_o - 1) D): the free contact angle would pass 60 deg; not a radial clearance");
+  if (!ball && g.radial_clearance_m > 0.1 * g.element_diameter_m)
+    throw InputError("bearing.radial_clearance", mm(g.radial_clearance_m) +
+                                                     " exceeds a tenth of the roller diameter (" +
+                                                     mm(0.1 * g.element_diameter_m) + "): not a radial clearance");
+  // The largest rolling bearings (slewing rings) reach some 10 m: beyond 20 m a value is a unit mistake.
+  if (g.pitch_diameter_m > 20.0)
+    throw InputError("bearing.pitch_diameter", mm(g.pitch_diameter_m) + " exceeds 20 m (a unit mistake?)");
   if (g.inner_ring_bore_m != 0.0) {
     if (!(g.inner_ring_bore_m > 0.0 && g.inner_ring_bore_m < g.inner_raceway_diameter_m()))
       throw InputError("bearing.bore_diameter", mm(g.inner_ring_bore_m) +

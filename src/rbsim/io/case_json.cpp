@@ -55,9 +55,12 @@ template <class Add> void add_value(const std::string& path, const nlohmann::jso
 
 toml::table table_from(const std::string& path, const nlohmann::json& object) {
   toml::table t;
-  for (const auto& [k, e] : object.items())
+  for (const auto& item : object.items()) {
+    const std::string k = item.key();
+    const nlohmann::json& e = item.value();
     add_value(path.empty() ? k : path + "." + k, e,
               [&t, &k](auto&& x) { t.insert_or_assign(k, std::forward<decltype(x)>(x)); });
+  }
   return t;
 }
 

@@ -14,8 +14,10 @@
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/table_reader.hpp"
+#include "rbsim/core/text_file.hpp"
 #include "rbsim/io/dynamics_section.hpp"
 #include "rbsim/io/fem_section.hpp"
+#include "rbsim/io/operating_bounds.hpp"
 #include "rbsim/io/slip_section.hpp"
 #include "rbsim/life/life_modification.hpp"
 #include "rbsim/losses/whole_bearing.hpp"
@@ -196,9 +198,7 @@ BearingGeometry read_bearing(TableReader& b, LifeOptions* life) {
 }
 
 Lubricant read_lubricant_section(TableReader& l, double* temperature_K) {
-  *temperature_K = l.quantity("temperature", d::temperature);
-  if (!(*temperature_K > 200.0 && *temperature_K < 573.15))
-    throw InputError(l.key_path("temperature"), l.shown("temperature") + " is outside -73..300 degC");
+  *temperature_K = l.absolute_temperature("temperature", 200.0, 573.15);
   Lubricant lub;
   const bool inline_properties = l.has("kinematic_viscosity_40") || l.has("dynamic_viscosity_40");
   if (inline_properties) {
@@ -506,8 +506,9 @@ ThermalOptions read_thermal(TableReader& t) {
                      t.shown("coupling_max_iterations") + " must lie in [1, 1000]");
   o.rk4_step_s = t.quantity_or("rk4_step", d::time, o.rk4_step_s);
   TableReader::require_positive(t.key_path("rk4_step"), o.rk4_step_s, t.shown("rk4_step"));
-  o.ambient_K = t.quantity("ambient_temperature", d::temperature);
-  o.initial_K = t.quantity_or("initial_temperature", d::temperature, o.ambient_K);
+  // Air and oil correlations hold from -73 to 300 degC (as the lubricant's temperature).
+  o.ambient_K = t.absolute_temperature("ambient_temperature", 200.0, 573.15);
+  o.initial_K = t.absolute_temperature_or("initial_temperature", 200.0, 573.15, o.ambient_K);
   if (o.network == "bearing") {
     if (o.transient) throw InputError(t.key_path("mode"), "the bearing network has no heat capacities: use \"steady\"");
     BearingNetworkInputs& b = o.bearing_network;
@@ -539,9 +540,7 @@ ThermalOptions read_thermal(TableReader& t) {
       b.oil_convection = oil.required_choice("convection", {"flat_plate", "bearing_oil"}) == "flat_plate"
                              ? OilConvection::flat_plate
                              : OilConvection::bearing_oil;
-      b.oil_K = oil.quantity_or("temperature", d::temperature, 0.0); // 0: the lubricant's temperature
-      if (oil.has("temperature"))
-        TableReader::require_positive(oil.key_path("temperature"), b.oil_K, oil.shown("temperature"));
+      b.oil_K = oil.absolute_temperature_or("temperature", 200.0, 573.15, 0.0); // 0: the lubricant's temperature
       oil.finish();
     }
     if (t.has("shaft")) {
@@ -664,6 +663,17 @@ Case build_case(const toml::table& given_root) {
   {
     TableReader cs = top.table("case");
     c.name = cs.string("name");
+    // The name is the default results folder (results/<name>/): one plain path component of bounded length.
+    const bool plain = std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+      return static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f && ch != '/' && ch != '\\';
+    });
+    std::string shown_name = c.name.substr(0, 40);
+    for (char& ch : shown_name)
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
+    if (c.name.empty() || c.name.size() > 100 || !plain || c.name == "." || c.name == "..")
+      throw InputError(cs.key_path("name"), "\"" + shown_name + (c.name.size() > 40 ? "..." : "") +
+                                                "\" must be 1 to 100 printable characters without '/' or '\\' "
+                                                "(it names the results folder)");
     if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name == "." || c.name == "..")
       throw InputError(cs.key_path("name"), "\"" + c.name + "\" must be a non-empty name without path separators");
     c.description = cs.string_or("description", "");
@@ -789,6 +799,7 @@ Case build_case(const toml::table& given_root) {
   }
   top.finish();
   check_assembly(c.bearing, c.options);
+  check_operating_bounds(c);
   return c;
 }
 
@@ -845,11 +856,8 @@ toml::table parse_with_base(const std::string& text, const std::string& source_n
 }
 
 toml::table parse_case_file_at_depth(const std::string& path, int depth) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("", "cannot read case file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_with_base(ss.str(), path, std::filesystem::path(path).parent_path(), depth);
+  const std::string text = read_text_file(path, max_case_file_bytes, depth == 0 ? "" : "case.base");
+  return parse_with_base(text, path, std::filesystem::path(path).parent_path(), depth);
 }
 } // namespace
 

@@ -4,6 +4,7 @@
 
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/result_folder.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/slip_series.hpp"
 
@@ -64,11 +65,10 @@ void write_run(const std::filesystem::path& dir, const CaseRun& run) {
     return;
   }
   const std::string summary = run_summary(run).dump(2) + "\n";
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
-  for (const auto& [name, content] : run_files(run)) write_file_atomically(dir / name, content);
-  write_file_atomically(dir / "summary.json", summary);
+  ResultFolder folder(dir);
+  for (const auto& [name, content] : run_files(run)) write_file_atomically(folder.staging() / name, content);
+  write_file_atomically(folder.staging() / "summary.json", summary);
+  folder.commit();
 }
 
 } // namespace rbsim

@@ -66,6 +66,17 @@ DynamicsCase read_dynamics_section(TableReader& t, const BearingGeometry& bearin
   if (outputs < 4 || outputs > 100000)
     throw InputError(t.key_path("outputs_per_revolution"), t.shown("outputs_per_revolution") + " must lie in [4, 1e5]");
   c.outputs_per_revolution = static_cast<int>(outputs);
+  // The samples are kept in memory and written to dynamics_history.csv (~0.5 kB per sample with its per-element
+  // records): refuse a window that would not fit, with the estimate, before integrating.
+  const double samples = c.revolutions * static_cast<double>(c.outputs_per_revolution);
+  constexpr double max_samples = 2e6;
+  if (samples > max_samples)
+    throw InputError(t.key_path("outputs_per_revolution"),
+                     std::to_string(static_cast<long long>(samples)) +
+                         " output samples (revolutions x "
+                         "outputs_per_revolution, ~" +
+                         std::to_string(static_cast<long long>(samples * 512.0 / 1e9)) +
+                         " GB) exceed the limit of 2e6: fewer outputs per revolution or fewer revolutions");
   c.relative_tolerance = t.number_or("relative_tolerance", c.relative_tolerance);
   if (!(c.relative_tolerance >= 1e-10 && c.relative_tolerance <= 1e-1))
     throw InputError(t.key_path("relative_tolerance"), t.shown("relative_tolerance") + " must lie in [1e-10, 0.1]");

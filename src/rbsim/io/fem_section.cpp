@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/units.hpp"
+#include "rbsim/fem/heat_problem.hpp"
 
 namespace rbsim {
 
@@ -20,7 +22,7 @@ FemBoundarySpec read_boundary(TableReader& t) {
            : type == "insulated" ? FemBoundarySpec::Type::insulated
                                  : FemBoundarySpec::Type::convection;
   if (b.type == FemBoundarySpec::Type::temperature) {
-    b.temperature_K = t.quantity("temperature", d::temperature);
+    b.temperature_K = t.absolute_temperature("temperature", 1.0, 1273.15); // conduction: any solid temperature
   } else if (b.type == FemBoundarySpec::Type::convection) {
     const std::vector<std::string>& names = surface_convection_names();
     const std::string kind = t.required_choice("correlation", names);
@@ -37,7 +39,7 @@ FemBoundarySpec read_boundary(TableReader& t) {
     if (b.air.kind == K::cylinder || b.air.kind == K::ball)
       b.speed =
           t.choice("speed", {"inner", "outer", "cage", "ball", "fixed"}, b.air.kind == K::ball ? "ball" : "fixed");
-    b.temperature_K = t.quantity_or("temperature", d::temperature, 0.0);
+    b.temperature_K = t.absolute_temperature_or("temperature", 200.0, 573.15, 0.0); // air correlations
     b.emissivity = t.number_or("emissivity", 0.0);
     if (!(b.emissivity >= 0.0 && b.emissivity <= 1.0))
       throw InputError(t.key_path("emissivity"), t.shown("emissivity") + " must lie in [0, 1]");
@@ -120,7 +122,8 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
     throw InputError("bearing.bore_diameter", "the rig model needs the bearing's bore_diameter and outer_diameter");
   f.size_m = t.quantity_or("size", d::length, rig ? 1e-3 : f.size_m);
   // A needle (or a ring wall) needs a few elements across: coarser sizes make Gmsh fail.
-  if (!(f.size_m >= 1e-5 && f.size_m <= 0.5 * bearing.element_diameter_m))
+  // (the documented minimum "10 um" parses to 9.999...e-6: compare with a rounding margin)
+  if (!(f.size_m >= 1e-5 * (1.0 - 1e-9) && f.size_m <= 0.5 * bearing.element_diameter_m))
     throw InputError(t.key_path("size"),
                      t.shown("size") + " must lie between 10 um and half the rolling element's diameter");
   if (!rig) {
@@ -146,6 +149,18 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
   if (degree != 1 && degree != 2) throw InputError(t.key_path("degree"), t.shown("degree") + " must be 1 or 2");
   f.degree = static_cast<int>(degree);
   f.vtu = t.boolean_or("vtu", f.vtu);
+  if (!rig) {
+    // The memory estimate before Gmsh meshes anything (the mesher itself can take minutes on a too fine size):
+    // the cross-section's area (to the outer ring's diameter) over the element size squared, times the layers of
+    // the solid model, with the contact films' refinement as a factor 4 - an upper estimate of the unknowns.
+    const double D = bearing.outer_ring_diameter_m > 0.0 ? bearing.outer_ring_diameter_m
+                                                         : bearing.pitch_diameter_m + 3.0 * bearing.element_diameter_m;
+    const double cells = 4.0 * 0.25 * constants::pi * D * D / (f.size_m * f.size_m) *
+                         (f.model == "solid" ? static_cast<double>(f.layers) : 1.0);
+    const int dim = f.model == "solid" ? 3 : 2;
+    fem::check_memory(fem::estimated_dofs(static_cast<std::size_t>(std::min(cells, 1e15)), dim, f.degree), dim,
+                      f.degree, f.model == "solid" && f.layers > 16 ? "fem.layers" : "fem.size");
+  }
   if (rig) {
     if (!t.is_table("rig")) throw InputError(t.key_path("rig"), "the rig model needs a [fem.rig] table");
     TableReader r = t.table("rig");

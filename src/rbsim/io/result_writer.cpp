@@ -14,6 +14,7 @@
 
 #include "rbsim/io/inputs_output.hpp"
 #include "rbsim/io/life_output.hpp"
+#include "rbsim/io/result_folder.hpp"
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
@@ -142,6 +143,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
   j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
   j["rbsim_version"] = RBSIM_VERSION;
   j["inputs"]["as_used"] = inputs_used_json(c);
+  if (!c.input_warnings.empty()) j["inputs"]["warnings"] = c.input_warnings;
   if (!c.estimated.empty()) j["inputs"]["estimated"] = estimated_json(c.estimated);
   if (r.life) j["life"] = life_json(*r.life);
   if (r.quasi_static) {
@@ -462,6 +464,7 @@ static std::string fem_console(const FemRun& f) {
 std::string console_table(const Case& c, const Results& r) {
   std::string out = fmt::format("rbsim: case '{}' ({})\n", c.name, to_string(c.bearing.type));
   out += estimated_console(c.estimated);
+  for (const std::string& w : c.input_warnings) out += "warning: " + w + "\n";
   {
     // The lubricant as the models used it (the full echo: summary.json inputs.as_used).
     const double T = c.operating.lubricant_temperature_K;
@@ -599,6 +602,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     }
   }
   std::filesystem::rename(tmp, path);
+  result_file_boundary();
 }
 
 std::vector<std::pair<std::string, std::string>> result_files(const Case& c, const Results& r) {
@@ -637,17 +641,47 @@ std::vector<std::pair<std::string, std::string>> result_files(const Case& c, con
   return files;
 }
 
+/// A CSV cell that is not a finite number where a number belongs ("nan", "inf") fails the run before anything is
+/// written, as summary.json's numbers do; names the file, row and column.
+static void check_finite_csv(const std::string& name, const std::string& text) {
+  std::istringstream in(text);
+  std::string line, header;
+  std::getline(in, header);
+  for (std::size_t row = 2; std::getline(in, line); ++row) {
+    std::size_t column = 0, start = 0;
+    for (std::size_t end = 0; end <= line.size(); ++end) {
+      if (end < line.size() && line[end] != ',') continue;
+      std::string cell = line.substr(start, end - start);
+      for (char& ch : cell) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      const auto sign = cell.find_first_not_of("+-");
+      const std::string bare = sign == std::string::npos ? std::string() : cell.substr(sign);
+      if (bare == "nan" || bare == "-nan" || bare == "inf" || bare == "infinity") {
+        std::istringstream h(header);
+        std::string title;
+        for (std::size_t k = 0; k <= column && std::getline(h, title, ',');) ++k;
+        throw ModelError(name + ": row " + std::to_string(row) + ", column '" + title + "' is not finite (" +
+                         line.substr(start, end - start) + "): nothing written");
+      }
+      ++column;
+      start = end + 1;
+    }
+  }
+}
+
 void write_results(const std::filesystem::path& dir, const Case& c, const Results& r) {
   const nlohmann::json summary = summary_json(c, r);
   check_finite(summary, "");
   const std::string json_text = summary.dump(2) + "\n";
   const auto files = result_files(c, r);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out", "cannot create directory '" + dir.string() + "': " + ec.message());
-  for (const auto& [name, content] : files) write_file_atomically(dir / name, content);
-  if (r.fem && c.fem.vtu) r.fem->solution->write_vtu((dir / "fem.vtu").string());
-  write_file_atomically(dir / "summary.json", json_text);
+  for (const auto& [name, content] : files) check_finite_csv(name, content);
+  ResultFolder folder(dir);
+  for (const auto& [name, content] : files) write_file_atomically(folder.staging() / name, content);
+  if (r.fem && c.fem.vtu) {
+    r.fem->solution->write_vtu((folder.staging() / "fem.vtu").string());
+    result_file_boundary();
+  }
+  write_file_atomically(folder.staging() / "summary.json", json_text);
+  folder.commit();
 }
 
 } // namespace rbsim

@@ -10,6 +10,7 @@
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/core/text_file.hpp"
 
 namespace rbsim {
 
@@ -46,7 +47,9 @@ std::vector<SlipSample> parse_slip_series(const std::string& text, const std::st
     const std::vector<std::string> cells = split_csv_line(line);
     if (header.empty()) {
       header = cells;
-      for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+      for (std::size_t i = 0; i < header.size(); ++i)
+        if (!col.emplace(header[i], i).second)
+          throw InputError(key, where(row) + ": column '" + header[i] + "' appears twice");
       for (const char* required : {"time_s", "shaft_speed_rpm", "oil_temperature_degC"})
         if (!col.count(required))
           throw InputError(key, where(row) + ": missing column '" + std::string(required) + "'");
@@ -110,11 +113,7 @@ std::vector<SlipSample> parse_slip_series(const std::string& text, const std::st
 }
 
 std::vector<SlipSample> read_slip_series(const std::string& path, bool shaft_model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(key, "cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_slip_series(ss.str(), path, shaft_model);
+  return parse_slip_series(read_text_file(path, max_series_file_bytes, key), path, shaft_model);
 }
 
 std::string resolve_case_path(const Case& c, const std::string& path) {

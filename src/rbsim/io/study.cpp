@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "rbsim/core/progress.hpp"
+#include "rbsim/core/workers.hpp"
 
 #include "rbsim/app/pipeline.hpp"
 #include "rbsim/core/constants.hpp"
@@ -80,8 +81,10 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
       t.erase("study");
       if (toml::table* slip = t["slip"].as_table()) slip->erase("series");
       for (const StudyEntry* e : {&v, &o})
-        for (const auto& [key, value] : e->set)
-          value.visit([&](const auto& node) { set_at(t, std::string(key.str()), node, "study"); });
+        for (const auto& [key, value] : e->set) {
+          const std::string dotted(key.str()); // (a structured binding is not capturable in clang 14)
+          value.visit([&](const auto& node) { set_at(t, dotted, node, "study"); });
+        }
       set_at(t, "case.analyses", analyses, "study");
       try {
         cases.push_back(load_case_table(t));
@@ -109,10 +112,7 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
       report_progress(progress, "study", ++finished, points.size());
     }
   };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-  for (std::thread& t : pool) t.join();
+  run_workers(threads, points.size(), work);
   return points;
 }
 

@@ -15,6 +15,7 @@
 #include "rbsim/core/errors.hpp"
 #include "rbsim/core/progress.hpp"
 #include "rbsim/core/units.hpp"
+#include "rbsim/core/workers.hpp"
 #include "rbsim/io/case_loader.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/scalar_outputs.hpp"
@@ -30,8 +31,10 @@ std::string number_text(double v) {
   return os.str();
 }
 
-void set_value(toml::table& t, const std::string& key, const std::string& value, bool as_number) {
-  if (as_number)
+void set_value(toml::table& t, const std::string& key, const std::string& value, const toml::node* existing) {
+  if (existing != nullptr && existing->is_integer())
+    set_at(t, key, static_cast<std::int64_t>(std::llround(units::parse_number(value))), "--vary");
+  else if (existing != nullptr && existing->is_number())
     set_at(t, key, units::parse_number(value), "--vary");
   else
     set_at(t, key, value, "--vary");
@@ -83,17 +86,42 @@ SweepAxis make_sweep_axis(const std::string& key, const std::vector<double>& num
   const toml::node* existing = node_at(copy, axis.key);
   if (existing == nullptr) throw InputError(axis.key, "--vary names a key that the case does not set");
   const bool dimensionless = existing->is_number();
-  if (!dimensionless && unit.empty()) {
+  if (!dimensionless) {
     const auto* s = existing->as_string();
     if (s == nullptr) throw InputError(axis.key, "--vary needs a numeric or quantity key");
-    std::string text = s->get();
-    std::size_t i = 0;
-    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' || text[i] == '-' ||
-                               text[i] == '+' || text[i] == 'e' || text[i] == 'E'))
-      ++i;
-    unit = text.substr(i);
-    while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+    // The key's own value fixes its dimension: a text value that is no quantity ("ISO_VG_32") cannot be swept,
+    // and the axis unit must be of the same kind (checked here, before any point runs).
+    units::Quantity own;
+    try {
+      own = units::parse_quantity(s->get());
+    } catch (const std::invalid_argument&) {
+      throw InputError(axis.key, "--vary needs a numeric or quantity key; \"" + s->get() + "\" is neither");
+    }
+    if (unit.empty()) {
+      std::string text = s->get();
+      std::size_t i = 0;
+      while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.' ||
+                                 text[i] == '-' || text[i] == '+' || text[i] == 'e' || text[i] == 'E'))
+        ++i;
+      unit = text.substr(i);
+      while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+    }
+    units::Quantity probe;
+    try {
+      probe = units::parse_quantity("1 " + unit);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(axis.key, "--vary unit \"" + unit + "\": " + e.what());
+    }
+    if (probe.dimension != own.dimension)
+      throw InputError(axis.key, "--vary unit \"" + unit + "\" is a " + units::describe(probe.dimension) +
+                                     "; the key is a " + units::describe(own.dimension));
+  } else if (!unit.empty()) {
+    throw InputError(axis.key, "--vary gives the unit \"" + unit + "\" to a dimensionless key");
   }
+  if (existing->is_integer())
+    for (double v : numbers)
+      if (v != std::floor(v) || std::abs(v) > 2147483647.0)
+        throw InputError(axis.key, "--vary: the key is an integer and " + number_text(v) + " is not one");
   axis.unit = dimensionless ? std::string() : unit;
   axis.numbers = numbers;
   for (double v : numbers) {
@@ -132,12 +160,14 @@ std::size_t sweep_size(const std::vector<SweepAxis>& axes) {
   return total;
 }
 
-std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads) {
-  return run_sweep_range(base, axes, 0, sweep_size(axes), threads);
+std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads,
+                                  const SweepPointSink& sink, const std::map<std::size_t, SweepPoint>* done) {
+  return run_sweep_range(base, axes, 0, sweep_size(axes), threads, sink, done);
 }
 
 std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vector<SweepAxis>& axes, std::size_t first,
-                                        std::size_t count, unsigned threads) {
+                                        std::size_t count, unsigned threads, const SweepPointSink& sink,
+                                        const std::map<std::size_t, SweepPoint>* done) {
   const std::size_t size = sweep_size(axes);
   if (first > size || count > size - first)
     throw InputError("--vary", "points " + std::to_string(first) + " + " + std::to_string(count) +
@@ -158,11 +188,21 @@ std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vect
     const ProgressScope silent(ProgressCallback{}); // the points' own stages do not report: the sweep does
     for (std::size_t p = next++; p < total; p = next++) {
       SweepPoint& pt = points[p];
+      if (done != nullptr) {
+        const auto it = done->find(first + p);
+        if (it != done->end()) { // finished before a kill (--resume): its recorded result
+          pt.ok = it->second.ok;
+          pt.error = it->second.error;
+          pt.outputs = it->second.outputs;
+          report_progress(progress, "sweep", ++finished, total);
+          continue;
+        }
+      }
       try {
         toml::table t = base;
         for (std::size_t a = 0; a < axes.size(); ++a) {
           const toml::node* n = node_at(t, axes[a].key);
-          set_value(t, axes[a].key, pt.values[a], n != nullptr && n->is_number());
+          set_value(t, axes[a].key, pt.values[a], n);
         }
         const Case c = load_case_table(t);
         const Results r = run_case(c);
@@ -172,14 +212,11 @@ std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vect
         pt.ok = false;
         pt.error = e.what();
       }
+      if (sink) sink(first + p, pt);
       report_progress(progress, "sweep", ++finished, total);
     }
   };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  run_workers(threads, total, worker);
   return points;
 }
 

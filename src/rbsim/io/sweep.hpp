@@ -2,6 +2,7 @@
 // Parameter sweeps (in io/ because it edits and loads case tables before running the pipeline): a grid of
 // operating points, or any case keys, run in parallel; a failing point records its error and does not stop the
 // others (rbsim sweep).
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,11 +42,19 @@ inline constexpr std::size_t max_sweep_points = 10'000'000;
 /// The number of points of the cartesian product; InputError above max_sweep_points.
 std::size_t sweep_size(const std::vector<SweepAxis>& axes);
 
+/// Called with a point's grid index as soon as it is computed (from the worker threads: serialise inside).
+using SweepPointSink = std::function<void(std::size_t index, const SweepPoint& point)>;
+
 /// Runs the cartesian product of the axes on `threads` workers (0: all cores). The last axis varies fastest.
-std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads = 0);
+/// `sink` receives each computed point (the journal of a resumable sweep); points in `done` (by grid index) are
+/// taken as recorded and not run again.
+std::vector<SweepPoint> run_sweep(const toml::table& base, const std::vector<SweepAxis>& axes, unsigned threads = 0,
+                                  const SweepPointSink& sink = {},
+                                  const std::map<std::size_t, SweepPoint>* done = nullptr);
 /// Points first .. first + count - 1 of the product (rbsim.distributed runs a sweep in such chunks).
 std::vector<SweepPoint> run_sweep_range(const toml::table& base, const std::vector<SweepAxis>& axes, std::size_t first,
-                                        std::size_t count, unsigned threads = 0);
+                                        std::size_t count, unsigned threads = 0, const SweepPointSink& sink = {},
+                                        const std::map<std::size_t, SweepPoint>* done = nullptr);
 
 /// CSV text: axis columns (numbers, the unit in the header), status, error, then every output column that any point
 /// produced; a failed point's output cells are empty.

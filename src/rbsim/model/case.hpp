@@ -172,6 +172,7 @@ struct Case {
   DynamicsCase dynamics;
   FemCase fem;
   std::string source_dir; ///< folder of the case file ("" for cases built from text)
+  std::vector<std::string> input_warnings; ///< inputs accepted but outside a model's comfort (e.g. s0 < 1)
 };
 
 /// Analyses this version can run.

@@ -2,6 +2,7 @@
 // Capacity nodes are the states; algebraic nodes are eliminated in every right-hand side by solving their
 // balance equations (so the DAE is integrated as an ODE in the capacity temperatures).
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 
@@ -190,6 +191,10 @@ TransientResult solve_transient(ThermalNetwork net, const std::vector<double>& T
   CvodeUserData data{&rhs};
   check(CVodeInit(mem.get(), cvode_rhs, 0.0, yv.get()), "CVodeInit");
   check(CVodeSetUserData(mem.get(), &data), "CVodeSetUserData");
+  // Failures are reported below with the flag's name and the node temperatures; CVODE's own printing is off.
+  check(CVodeSetErrHandlerFn(
+            mem.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
+        "CVodeSetErrHandlerFn");
   check(CVodeSStolerances(mem.get(), o.relative_tolerance, o.absolute_tolerance_K), "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(mem.get(), 1000000), "CVodeSetMaxNumSteps");
   sundials::Matrix A(SUNDenseMatrix(n, n, ctx.get()));
@@ -201,7 +206,10 @@ TransientResult solve_transient(ThermalNetwork net, const std::vector<double>& T
     const int flag = CVode(mem.get(), tout, yv.get(), &treached, CV_NORMAL);
     if (flag < 0) {
       std::ostringstream os;
-      os << "transient thermal network: CVODE failed at t = " << treached << " s (flag " << flag << ") from";
+      char* name = CVodeGetReturnFlagName(flag); // malloc'ed by SUNDIALS
+      os << "transient thermal network: CVODE failed at t = " << treached << " s (flag " << flag << ": "
+         << (name != nullptr ? name : "?") << ") from";
+      std::free(name);
       const std::vector<double>& T = rhs.temperatures(N_VGetArrayPointer(yv.get()));
       for (int i = 0; i < net.size(); ++i) os << " " << net.nodes()[i].name << " = " << T[i] - 273.15 << " degC";
       throw SolverError(os.str());

@@ -1,0 +1,40 @@
+#pragma once
+// The journal of a resumable sweep (rbsim sweep --resume): every finished point appended to DIR/sweep.journal.jsonl
+// as one JSON line the moment it is computed (one write(2) per point, so a killed process loses none; fdatasync at
+// most every 0.2 s against power loss). The first line fingerprints the sweep (the case document and the axes), so
+// that a journal is only resumed by the same sweep. A torn last line (killed mid-write) is ignored.
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "rbsim/io/sweep.hpp"
+
+namespace rbsim {
+
+class SweepJournal {
+public:
+  /// Opens `path`: with `resume`, reads the points it holds (InputError "--resume" if it is another sweep's);
+  /// otherwise starts it afresh.
+  SweepJournal(std::filesystem::path path, const std::string& fingerprint, bool resume);
+  ~SweepJournal();
+  SweepJournal(const SweepJournal&) = delete;
+  SweepJournal& operator=(const SweepJournal&) = delete;
+
+  [[nodiscard]] const std::map<std::size_t, SweepPoint>& done() const { return done_; }
+  /// Appends one point (thread-safe). Test hook: RBSIM_TEST_KILL_AFTER_POINTS=n kills the process after n appends.
+  void append(std::size_t index, const SweepPoint& point);
+
+private:
+  std::filesystem::path path_;
+  std::map<std::size_t, SweepPoint> done_;
+  std::mutex mutex_;
+  int fd_ = -1;
+  long appended_ = 0;
+  double last_sync_s_ = 0.0;
+};
+
+/// The fingerprint of a sweep: a hash of the case document and the axes' keys and values.
+std::string sweep_fingerprint(const toml::table& base, const std::vector<SweepAxis>& axes);
+
+} // namespace rbsim
