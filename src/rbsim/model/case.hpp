@@ -171,7 +171,7 @@ struct Case {
   SlipCase slip;
   DynamicsCase dynamics;
   FemCase fem;
-  std::string source_dir; ///< folder of the case file ("" for cases built from text)
+  std::string source_dir;                  ///< folder of the case file ("" for cases built from text)
   std::vector<std::string> input_warnings; ///< inputs accepted but outside a model's comfort (e.g. s0 < 1)
 };
 
