@@ -9,17 +9,11 @@ import sys
 import tempfile
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cli_support import Checks  # noqa: E402
+
 rbsim, examples = str(Path(sys.argv[1]).resolve()), Path(sys.argv[2]).resolve()
-passed = failed = 0
-
-
-def check(name, condition, detail=""):
-    global passed, failed
-    if condition:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name}: {detail}")
+check = Checks()
 
 
 def run(*args, cwd=None):
@@ -374,5 +368,4 @@ with tempfile.TemporaryDirectory() as tmp:
         r = run("sweep", str(examples / "p0_needle_bearing.toml"), "--vary", bad, "--out", str(tmp / "bad_sweep"))
         check(f"bad --vary {bad}", r.returncode == 2 and not (tmp / "bad_sweep").exists(), r.stderr)
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+check.finish()

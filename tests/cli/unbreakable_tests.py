@@ -10,17 +10,11 @@ import sys
 import tempfile
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cli_support import Checks  # noqa: E402
+
 rbsim, examples = str(Path(sys.argv[1]).resolve()), Path(sys.argv[2]).resolve()
-passed = failed = 0
-
-
-def check(name, condition, detail=""):
-    global passed, failed
-    if condition:
-        passed += 1
-    else:
-        failed += 1
-        print(f"FAIL {name}: {detail}")
+check = Checks()
 
 
 def run(*args, env=None, cwd=None):
@@ -211,5 +205,4 @@ r = run("sweep", str(case_b), *grid, "--out", str(other), "--resume", "-q")
 check("a different sweep does not resume another's journal", r.returncode == 2 and "--resume" in r.stderr, r.stderr)
 
 shutil.rmtree(tmp, ignore_errors=True)
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+check.finish()
