@@ -97,9 +97,38 @@ for label, key, old, new in [
     check(f"{label}: exit 2 naming {key}", r.returncode == 2 and key in r.stderr and "CVODE" not in r.stderr,
           r.stderr)
 
-# a series with a duplicate column
+# integers above 2^31 in the keys the report named, each with its own key
+for label, example, old, new, key in [
+        ("slices", "p3_nu232.toml", "slices = 20", "slices = 3000000000", "bearing.slices"),
+        ("coupling_max_iterations", "p3_nu232.toml", "[thermal]\n", "[thermal]\ncoupling_max_iterations = 4294967297\n",
+         "thermal.coupling_max_iterations"),
+        ("bearings", "p2_spindle_rig.toml", "bearings = 2", "bearings = 4294967298", "thermal.bearings"),
+        ("dynamics.max_order", "p0_needle_dynamics.toml", "[dynamics]\n", "[dynamics]\nmax_order = 4294967301\n",
+         "dynamics.max_order"),
+        ("dynamics output samples", "p0_needle_dynamics.toml", "outputs_per_revolution = 80",
+         "outputs_per_revolution = 100000", "dynamics.outputs_per_revolution")]:
+    text = (examples / example).read_text()
+    if old not in text:
+        check(f"{label}: the example {example} has {old!r}", False)
+        continue
+    text = text.replace(old, new, 1).replace('base = "', f'base = "{examples}/')
+    if label == "dynamics output samples":  # 1000 revolutions x 1e5 outputs = 1e8 samples
+        text = text.replace("revolutions = 0.5", "revolutions = 1000", 1)
+    path = tmp / f"int_{label.replace('.', '_').replace(' ', '_')}.toml"
+    path.write_text(text)
+    r = run("check", str(path))
+    check(f"{label}: exit 2 naming {key}", r.returncode == 2 and key in r.stderr, r.stderr)
+
+# a series that is /dev/zero
 series_dir = tmp / "series"
-series_dir.mkdir()
+series_dir.mkdir(exist_ok=True)
+(series_dir / "zero.toml").write_text((examples / "p3_startup.toml").read_text().replace(
+    'series = "p3_startup.csv"', 'series = "/dev/zero"').replace('base = "', f'base = "{examples}/'))
+r = run("check", str(series_dir / "zero.toml"))
+check("series = /dev/zero refused", r.returncode == 2 and "slip.series" in r.stderr and "regular" in r.stderr, r.stderr)
+
+# a series with a duplicate column
+series_dir.mkdir(exist_ok=True)
 (series_dir / "s.csv").write_text("time_s,shaft_speed_rpm,oil_temperature_degC,torque_Nm,torque_Nm\n0,100,40,1,1\n")
 startup = (examples / "p3_startup.toml").read_text().replace('series = "p3_startup.csv"', 'series = "s.csv"')
 shutil.copy(examples / "p3_nu232.toml", series_dir / "p3_nu232.toml")
@@ -112,6 +141,8 @@ for label, args, expect in [
         ("--threads 1000", ["--vary", "operating.radial_load=1:2:2 kN", "--threads", "1000"], "--threads"),
         ("axis of the wrong dimension", ["--vary", "operating.inner_ring_speed=1:2:3 kg"], "operating.inner_ring_speed"),
         ("axis on a text key", ["--vary", "lubricant.name=1:2:3"], "lubricant.name"),
+        ("grid of 10^6 x 10^6 points", ["--vary", "operating.radial_load=1:2:1e6 kN",
+                                        "--vary", "operating.inner_ring_speed=1:2:1e6 rpm"], "--vary"),
         ("grid of 65536^4 points", ["--vary", "operating.radial_load=1:2:65536 kN",
                                     "--vary", "operating.inner_ring_speed=1:2:65536 rpm",
                                     "--vary", "operating.axial_load=1:2:65536 N",
@@ -139,7 +170,12 @@ if 'size = "' in fem:
         "[fem]\n", "[fem]\nlayers = 400\n"))
     r = run("check", str(path))
     check("a 400-layer solid at 10 um is refused before meshing with its estimate",
-          r.returncode == 2 and "GB" in r.stderr, r.stderr)
+          r.returncode == 2 and ("GB" in r.stderr or "cells" in r.stderr), r.stderr)
+    path.write_text(re.sub(r'size = "[^"]*"', 'size = "11 um"', fem, count=1).replace(
+        'base = "p0_needle_bearing.toml"', f'base = "{examples / "p0_needle_bearing.toml"}"'))
+    r = run("run", str(path), "--out", str(tmp / "fem_11um"))
+    check("fem.size = 11 um on the section is refused up front with its cell estimate (not minutes of meshing)",
+          r.returncode == 2 and "fem.size" in r.stderr and "cells" in r.stderr, r.stderr)
 
 # 2. Whole or absent: run A into DIR, then B killed at each file boundary; DIR is always all A or all B.
 case_a = case_with("whole_a", pair)

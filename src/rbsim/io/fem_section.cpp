@@ -158,6 +158,14 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
     const double cells = 4.0 * 0.25 * constants::pi * D * D / (f.size_m * f.size_m) *
                          (f.model == "solid" ? static_cast<double>(f.layers) : 1.0);
     const int dim = f.model == "solid" ? 3 : 2;
+    // Gmsh's time grows with the cells long before memory runs out (11 um on P0's section: minutes of meshing).
+    constexpr double max_cells = 1e7;
+    if (cells > max_cells)
+      throw InputError(t.key_path(f.model == "solid" && f.layers > 16 ? "layers" : "size"),
+                       "the mesh would have some " + std::to_string(static_cast<long long>(std::min(cells, 1e18))) +
+                           " cells (cross-section area / size^2" + (dim == 3 ? " x layers" : "") +
+                           ", x4 for the contact films), above the limit of 1e7: a coarser size" +
+                           (dim == 3 ? " or fewer layers" : ""));
     fem::check_memory(fem::estimated_dofs(static_cast<std::size_t>(std::min(cells, 1e15)), dim, f.degree), dim,
                       f.degree, f.model == "solid" && f.layers > 16 ? "fem.layers" : "fem.size");
   }
