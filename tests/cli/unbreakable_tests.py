@@ -97,6 +97,13 @@ for label, key, old, new in [
     check(f"{label}: exit 2 naming {key}", r.returncode == 2 and key in r.stderr and "CVODE" not in r.stderr,
           r.stderr)
 
+# the fuzzer's hang: a 4 kB designation made the did-you-mean compare it with every catalogue entry in full
+long_name = case_with("long_designation", (examples / "catalogue_6208.toml").read_text(),
+                      **{'designation = "6208"': 'designation = "7014 C' + "A" * 4000 + '"'})
+r = run("check", str(long_name))
+check("a 4 kB designation is an input error naming bearing.designation", r.returncode == 2 and
+      "bearing.designation" in r.stderr, r.stderr[:300])
+
 # integers above 2^31 in the keys the report named, each with its own key
 for label, example, old, new, key in [
         ("slices", "p3_nu232.toml", "slices = 20", "slices = 3000000000", "bearing.slices"),

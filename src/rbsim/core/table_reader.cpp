@@ -46,6 +46,10 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
+    // The edit distance is at least the difference in length: skip what cannot win (a 4 kB "designation" against
+    // the catalogue took the fuzzer's 10 s, tests/fuzz/corpus/timeout_long_designation.toml).
+    const std::size_t length_gap = word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (length_gap >= best_d) continue;
     const std::size_t d = edit_distance(word, c);
     if (d < best_d) {
       best_d = d;
