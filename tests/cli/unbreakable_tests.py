@@ -99,7 +99,7 @@ for label, key, old, new in [
 
 # the fuzzer's hang: a 4 kB designation made the did-you-mean compare it with every catalogue entry in full
 long_name = case_with("long_designation", (examples / "catalogue_6208.toml").read_text(),
-                      **{'designation = "6208"': 'designation = "7014 C' + "A" * 4000 + '"'})
+                      **{'designation = "6208"': 'designation = "Q' + "A" * 4000 + '"'})
 r = run("check", str(long_name))
 check("a 4 kB designation is an input error naming bearing.designation", r.returncode == 2 and
       "bearing.designation" in r.stderr, r.stderr[:300])
