@@ -61,6 +61,7 @@ add_library(rbsim SHARED
   src/rbsim/core/progress.cpp
   src/rbsim/core/text_file.cpp
   src/rbsim/core/workers.cpp
+  src/rbsim/core/adaptive_table.cpp
   src/rbsim/materials/material.cpp
   src/rbsim/lubricant/lubricant.cpp
   src/rbsim/geometry/bearing_geometry.cpp

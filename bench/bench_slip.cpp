@@ -1,6 +1,7 @@
 // Benchmarks of the P3 slip model (docs/performance.md): one steady evaluation (cage speed + roller orbit) at P3's
-// operating cases, and the throughput of a 1 Hz time series of a million samples on one and two cores (the target:
-// a year, 31.5 million samples, in under 10 minutes on a 2-core machine).
+// operating cases, and the throughput of a 1 Hz time series on one and two cores, every sample solved or by the
+// adaptive table (issue 18's target: a year, 31.5 million samples, in under 2 minutes on a 2-core machine, within
+// 0.1 percentage point of the exact solve on the check subset).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -94,23 +95,42 @@ std::vector<rbsim::SlipSample> synthetic_series(std::size_t n) {
   return s;
 }
 
-void BM_SlipSeriesMillion(benchmark::State& state) {
-  const rbsim::Case c = p3_case();
-  const std::vector<rbsim::SlipSample> samples = synthetic_series(1000000);
+/// A series through run_slip_series: range(0) threads, range(1) 0 exact / 1 adaptive table (with its check of
+/// 1000 exact solves, whose largest differences are the counters), range(2) samples.
+void BM_SlipSeries(benchmark::State& state) {
+  rbsim::Case c = p3_case();
+  c.slip.series_method = state.range(1) == 0 ? rbsim::SlipSeriesMethod::exact : rbsim::SlipSeriesMethod::table;
+  const std::vector<rbsim::SlipSample> samples = synthetic_series(static_cast<std::size_t>(state.range(2)));
   std::size_t failed = 0;
+  rbsim::SlipSeriesMethodReport report;
   for (auto _ : state) {
-    const auto rows = rbsim::run_slip_series(c, samples, static_cast<unsigned>(state.range(0)));
+    const auto rows = rbsim::run_slip_series(c, samples, static_cast<unsigned>(state.range(0)), &report);
     failed = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const auto& r) { return !r.ok; }));
     benchmark::DoNotOptimize(rows.data());
   }
   state.counters["samples_per_s"] = benchmark::Counter(
       static_cast<double>(samples.size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["failed"] = static_cast<double>(failed);
+  if (report.method == "table") {
+    state.counters["table_nodes"] = static_cast<double>(report.table_nodes);
+    state.counters["solved_exactly"] = static_cast<double>(report.solved_exactly);
+    state.counters["unresolved_cells"] = static_cast<double>(report.unresolved_cells);
+    state.counters["deepest_level"] = static_cast<double>(report.deepest_level);
+    state.counters["check_max_cage_pp"] = 100.0 * report.max_error_cage_slip;
+    state.counters["check_max_rmin_pp"] = 100.0 * report.max_error_roller_slip_min;
+    state.counters["check_max_rmax_pp"] = 100.0 * report.max_error_roller_slip_max;
+    state.counters["check_over"] = static_cast<double>(report.check_over_bound);
+  }
 }
-BENCHMARK(BM_SlipSeriesMillion)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+// A million samples both ways, and a whole year (31 536 000 samples, ~9 GB of rows) by table on two cores.
+BENCHMARK(BM_SlipSeries)
+    ->Args({2, 1, 100000})
+    ->Args({1, 0, 1000000})
+    ->Args({2, 0, 1000000})
+    ->Args({1, 1, 1000000})
+    ->Args({2, 1, 1000000})
+    ->Args({2, 1, 31536000})
+    ->ArgNames({"threads", "table", "samples"})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);

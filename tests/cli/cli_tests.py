@@ -173,6 +173,14 @@ with tempfile.TemporaryDirectory() as tmp:
         # The dynamics models needle and caged ball bearings: heat from the dynamics of a CRB is refused up front.
         "heat from the dynamics of a CRB": ('network = "bearing"\n', 'network = "bearing"\nheat_model = "dynamics"\n',
                                             "bearing.type"),
+        "unknown slip series method": ('model = "combined"\n', 'model = "combined"\nseries_method = "fast"\n',
+                                       "slip.series_method"),
+        "slip series table tolerance of 1": ('model = "combined"\n',
+                                             'model = "combined"\nseries_table_tolerance = 1\n',
+                                             "slip.series_table_tolerance"),
+        "negative slip series check samples": ('model = "combined"\n',
+                                               'model = "combined"\nseries_check_samples = -5\n',
+                                               "slip.series_check_samples"),
     }
     fem = (examples / "p0_needle_fem.toml").read_text().replace(
         'base = "p0_needle_bearing.toml"', f'base = "{(examples / "p0_needle_bearing.toml").resolve()}"')

@@ -8,7 +8,9 @@
 
 #include "../test_support.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/io/case_loader.hpp"
 #include "rbsim/io/result_writer.hpp"
+#include "rbsim/io/scalar_outputs.hpp"
 
 using namespace rbsim;
 
@@ -72,4 +74,20 @@ TEST(ResultWriter, FailedSeriesRowsCarryNoNumbers) {
   EXPECT_NE(failed.find(",,,,,,failed,"), std::string::npos) << failed;
   EXPECT_EQ(failed.find("0.7"), std::string::npos) << failed;
   EXPECT_EQ(failed.find(", radial"), std::string::npos) << "the error's commas would split the row: " << failed;
+}
+
+// Sweeps and studies read their columns from the lean summary (SummaryScope::scalar_outputs): it must give exactly
+// the scalar outputs of the full summary.json, for every example family without an FEM or dynamics stage.
+TEST(ScalarOutputs, LeanSummaryGivesTheFullSummarysOutputs) {
+  for (const char* name : {"deep_groove_209", "skf_6206", "catalogue_6208", "catalogue_7014c_pair", "catalogue_nu210",
+                           "catalogue_na4906", "p0_needle_bearing", "p0_needle_misaligned", "p1_split_inner_ring",
+                           "p2_spindle_pair", "p2_spindle_rig", "p3_nu232"}) {
+    SCOPED_TRACE(name);
+    const Case c = load_case_file(std::string(RBSIM_SOURCE_DIR) + "/examples/" + name + ".toml");
+    const Results r = run_case(c);
+    const auto full = scalar_outputs(summary_json(c, r));
+    const auto lean = scalar_outputs(summary_json(c, r, SummaryScope::scalar_outputs));
+    EXPECT_GT(full.size(), 10u);
+    EXPECT_EQ(lean, full);
+  }
 }

@@ -2,9 +2,14 @@
 // the model's structure implies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <utility>
 
 #include "../test_support.hpp"
+#include "rbsim/app/slip_run.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/slip_series.hpp"
@@ -219,6 +224,83 @@ TEST(SlipSeries, RunsInParallelLikeOneByOne) {
     EXPECT_NEAR(two[i].roller_slip_max, one[i].roller_slip_max, 1e-6);
   }
   EXPECT_TRUE(two.back().stationary);
+}
+
+/// A wind-like series (AR(1) wind through P3's speed and power curves, idling below cut-in, a daily oil cycle sped up
+/// to one per 2 h so a short series visits the whole temperature range).
+std::vector<SlipSample> windy_series(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.35);
+  std::vector<SlipSample> s(n);
+  double wind = 8.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    wind = std::clamp(8.0 + 0.995 * (wind - 8.0) + noise(rng), 0.0, 24.0);
+    const double speed = wind < 3.0 ? 0.0 : std::min(1.0, 0.6 + 0.4 * (wind - 3.5) / 4.5);
+    const double power = wind < 3.5 ? 0.0 : std::min(1.0, std::pow((wind - 3.5) / 10.5, 3.0));
+    const double omega = 1440.0 * speed * constants::rpm_to_rad_per_s;
+    s[k].time_s = static_cast<double>(k);
+    s[k].inner_speed_rad_s = omega;
+    s[k].oil_temperature_K = 273.15 + 47.5 + 12.5 * std::sin(2.0 * constants::pi * static_cast<double>(k) / 7200.0);
+    s[k].has_torque = true;
+    s[k].torque_Nm = omega > 0.0 ? std::max(0.01 * 9947.0, 1.5e6 * power / omega) : 0.0;
+  }
+  return s;
+}
+
+// Issue 18's accuracy guard of the series by table: every sample of a series (not only the check subset) within
+// 0.1 percentage point of its exact solve, standstill samples solved as such, the report's counts consistent.
+TEST(SlipSeries, TableAgreesWithTheExactSolveOnEverySample) {
+  Case c = test::p3_case(1.0, 1.0, 51.0);
+  const std::vector<SlipSample> samples = windy_series(30000, 7);
+  c.slip.series_method = SlipSeriesMethod::exact;
+  SlipSeriesMethodReport exact_report, table_report;
+  const auto exact = run_slip_series(c, samples, 2, &exact_report);
+  c.slip.series_method = SlipSeriesMethod::table;
+  const auto table = run_slip_series(c, samples, 2, &table_report);
+  EXPECT_EQ(exact_report.method, "exact");
+  ASSERT_EQ(table_report.method, "table");
+  EXPECT_EQ(table_report.tabulated + table_report.solved_exactly, samples.size());
+  EXPECT_GT(table_report.tabulated, samples.size() / 2);
+  EXPECT_EQ(table_report.check_samples, 1000u);
+  EXPECT_EQ(table_report.check_over_bound, 0u);
+  std::size_t stationary = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    ASSERT_TRUE(exact[i].ok) << exact[i].error;
+    ASSERT_TRUE(table[i].ok) << table[i].error;
+    ASSERT_EQ(table[i].stationary, exact[i].stationary);
+    stationary += exact[i].stationary ? 1 : 0;
+    EXPECT_NEAR(table[i].load.magnitude_N, exact[i].load.magnitude_N, 1e-9 * exact[i].load.magnitude_N);
+    for (const auto& [t, e] : {std::pair{table[i].cage_slip, exact[i].cage_slip},
+                               std::pair{table[i].roller_slip_min, exact[i].roller_slip_min},
+                               std::pair{table[i].roller_slip_max, exact[i].roller_slip_max}})
+      worst = std::max(worst, std::abs(t - e));
+    EXPECT_NEAR(table[i].load_zone_half_angle_rad, exact[i].load_zone_half_angle_rad, 2e-3);
+  }
+  EXPECT_GT(stationary, 0u);
+  EXPECT_LT(worst, 1e-3) << "largest |table - exact| slip over the series";
+  std::printf("table: %zu of %zu samples tabulated, %zu nodes, %zu solved exactly; largest difference %.4f "
+              "percentage point\n",
+              table_report.tabulated, samples.size(), table_report.table_nodes, table_report.solved_exactly,
+              100.0 * worst);
+  // The check's largest difference is one of the series' differences.
+  EXPECT_LE(std::max({table_report.max_error_cage_slip, table_report.max_error_roller_slip_min,
+                      table_report.max_error_roller_slip_max}),
+            worst + 1e-15);
+}
+
+TEST(SlipSeries, ShortSeriesAreSolvedExactlyUnlessTheCaseAsks) {
+  Case c = test::p3_case(1.0, 1.0, 51.0);
+  const std::vector<SlipSample> samples = windy_series(200, 8);
+  SlipSeriesMethodReport report;
+  (void)run_slip_series(c, samples, 1, &report);
+  EXPECT_EQ(report.method, "exact");
+  EXPECT_EQ(report.solved_exactly, samples.size());
+  c.slip.series_method = SlipSeriesMethod::table;
+  c.slip.series_check_samples = 0;
+  (void)run_slip_series(c, samples, 1, &report);
+  EXPECT_EQ(report.method, "table");
+  EXPECT_EQ(report.check_samples, 0u);
 }
 
 // Petrov's law (P3 eq. 34, the cage lands of every model): the torque of a concentric short journal, M = 2 pi eta r^3

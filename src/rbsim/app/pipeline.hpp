@@ -44,6 +44,7 @@ struct Results {
   std::optional<ThermalRunResult> thermal;
   std::optional<SlipRun> slip;                  ///< steady slip (analysis "slip" without a series)
   std::vector<SlipSeriesRow> slip_series;       ///< slip over a time series (set by the caller that read the series)
+  SlipSeriesMethodReport slip_series_method;    ///< how that series was solved (exact, or table and its check)
   std::optional<DynamicsRun> dynamics;          ///< analysis "dynamics", needle bearings: the window and its averages
   std::optional<BallDynamicsRun> ball_dynamics; ///< analysis "dynamics", ball bearings with a cage
   std::optional<FemRun> fem;                    ///< analysis "fem": the bearing's temperature field

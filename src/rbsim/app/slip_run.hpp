@@ -36,8 +36,28 @@ struct SlipSeriesRow {
   double cage_slip = 0.0, roller_slip_min = 0.0, roller_slip_max = 0.0, load_zone_half_angle_rad = 0.0;
 };
 
+/// How a series was solved, and the table's error measured against exact solves of a random subset.
+struct SlipSeriesMethodReport {
+  std::string method = "exact";                               ///< "exact" or "table"
+  std::size_t samples = 0, tabulated = 0, solved_exactly = 0; ///< checked samples count as tabulated
+  std::size_t table_nodes = 0, failed_nodes = 0, accepted_cells = 0, unresolved_cells = 0;
+  int deepest_level = 0;
+  bool budget_reached = false; ///< automatic: the table stopped refining at one node per two samples
+  std::size_t active_dims = 0;
+  double tolerance = 0.0;    ///< refinement tolerance on slip (fraction)
+  double check_bound = 1e-3; ///< what the check must show: 0.1 percentage point
+  std::size_t check_samples = 0, check_over_bound = 0;
+  /// Largest |table - exact| over the check subset: cage slip, minimum and maximum roller slip (fractions), load-zone
+  /// half angle (rad).
+  double max_error_cage_slip = 0.0, max_error_roller_slip_min = 0.0, max_error_roller_slip_max = 0.0,
+         max_error_half_angle_rad = 0.0;
+};
+
 /// Runs every sample (P3 closed-form load distribution for speed unless the case asks for sliced loads), on
-/// `threads` workers (0: all cores); a failing sample records its error and does not stop the others.
-std::vector<SlipSeriesRow> run_slip_series(const Case& c, const std::vector<SlipSample>& samples, unsigned threads = 0);
+/// `threads` workers (0: all cores); a failing sample records its error and does not stop the others. Long series
+/// (or `[slip] series_method = "table"`) are interpolated from an adaptive table of exact solves; the check subset's
+/// samples keep their exact values.
+std::vector<SlipSeriesRow> run_slip_series(const Case& c, const std::vector<SlipSample>& samples, unsigned threads = 0,
+                                           SlipSeriesMethodReport* report = nullptr);
 
 } // namespace rbsim

@@ -24,7 +24,7 @@ CaseRun run_case_document(const toml::table& root, const std::string& source_dir
   if (!run.c.slip.series_file.empty())
     series = read_slip_series(resolve_case_path(run.c, run.c.slip.series_file), run.c.slip.from_shaft);
   run.results = run_case(run.c);
-  if (!series.empty()) run.results.slip_series = run_slip_series(run.c, series);
+  if (!series.empty()) run.results.slip_series = run_slip_series(run.c, series, 0, &run.results.slip_series_method);
   return run;
 }
 

@@ -26,20 +26,27 @@ namespace rbsim {
 namespace {
 constexpr double rad_to_deg = 180.0 / constants::pi;
 
-nlohmann::json contact_json(const ContactReport& c) {
+/// The per-contact quantities scalar_outputs() summarises (its contact_extremes()): the same keys and values as
+/// contact_json's.
+nlohmann::json contact_extremes_json(const ContactReport& c) {
   return {{"load_N", c.load_N},
           {"contact_angle_deg", c.contact_angle_rad * rad_to_deg},
           {"max_pressure_Pa", c.max_pressure_Pa},
-          {"half_width_m", c.half_width_m},
-          {"half_length_m", c.half_length_m},
-          {"approach_m", c.approach_m},
-          {"film_central_m", c.film_central_m},
           {"film_min_m", c.film_min_m},
           {"lambda", c.lambda},
-          {"entrainment_speed_m_per_s", c.entrainment_speed_m_s},
-          {"spin_to_roll", c.spin_to_roll},
-          {"film_stiffness_N_per_m", c.film_stiffness_N_per_m},
-          {"film_conductance_W_per_m2K", c.film_conductance_W_per_m2K}};
+          {"spin_to_roll", c.spin_to_roll}};
+}
+
+nlohmann::json contact_json(const ContactReport& c) {
+  nlohmann::json j = contact_extremes_json(c);
+  j["half_width_m"] = c.half_width_m;
+  j["half_length_m"] = c.half_length_m;
+  j["approach_m"] = c.approach_m;
+  j["film_central_m"] = c.film_central_m;
+  j["entrainment_speed_m_per_s"] = c.entrainment_speed_m_s;
+  j["film_stiffness_N_per_m"] = c.film_stiffness_N_per_m;
+  j["film_conductance_W_per_m2K"] = c.film_conductance_W_per_m2K;
+  return j;
 }
 
 nlohmann::json loss_json(const LossReport& l) {
@@ -139,13 +146,16 @@ static nlohmann::json energy_json(const EnergyLedger& e) {
           {"heat_out_by_sink_W", e.heat_out_by_sink_W}};
 }
 
-nlohmann::json summary_json(const Case& c, const Results& r) {
+nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope) {
+  const bool full = scope == SummaryScope::full;
   nlohmann::json j;
   j["case"] = {{"name", c.name}, {"bearing_type", to_string(c.bearing.type)}, {"analyses", c.analyses}};
   j["rbsim_version"] = RBSIM_VERSION;
-  j["inputs"]["as_used"] = inputs_used_json(c);
-  if (!c.input_warnings.empty()) j["inputs"]["warnings"] = c.input_warnings;
-  if (!c.estimated.empty()) j["inputs"]["estimated"] = estimated_json(c.estimated);
+  if (full) {
+    j["inputs"]["as_used"] = inputs_used_json(c);
+    if (!c.input_warnings.empty()) j["inputs"]["warnings"] = c.input_warnings;
+    if (!c.estimated.empty()) j["inputs"]["estimated"] = estimated_json(c.estimated);
+  }
   if (r.life) j["life"] = life_json(*r.life);
   if (r.quasi_static) {
     const QuasiStaticResult& q = *r.quasi_static;
@@ -201,6 +211,10 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
       qs["circumferential_play_m"] = c.bearing.circumferential_play_m;
     nlohmann::json elements = nlohmann::json::array();
     for (const ElementReport& e : q.elements) {
+      if (!full) { // scalar_outputs() reads the loaded inner and outer contacts' extremes only
+        elements.push_back({{"inner", contact_extremes_json(e.inner)}, {"outer", contact_extremes_json(e.outer)}});
+        continue;
+      }
       nlohmann::json ej = {{"row", e.row},
                            {"azimuth_deg", e.azimuth_rad * rad_to_deg},
                            {"inner", contact_json(e.inner)},
@@ -212,7 +226,7 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
       if (c.bearing.type == BearingType::split_inner_ring_ball) ej["inner_second_half"] = contact_json(e.inner_second);
       elements.push_back(std::move(ej));
     }
-    if (!r.losses.empty()) {
+    if (!r.losses.empty() && full) {
       const LossReport& primary = r.losses.front();
       for (std::size_t i = 0; i < elements.size() && i < primary.element_inner_W.size(); ++i) {
         elements[i]["inner"]["heat_W"] = primary.element_inner_W[i];
@@ -386,6 +400,33 @@ nlohmann::json summary_json(const Case& c, const Results& r) {
                    {"duration_s", rows.back().sample.time_s - rows.front().sample.time_s},
                    {"max_cage_slip", max_cage},
                    {"max_roller_slip", max_roller}}}};
+    const SlipSeriesMethodReport& m = r.slip_series_method;
+    j["slip"]["series"]["method"] = m.method;
+    if (m.method == "table") {
+      j["slip"]["series"]["table"] = {
+          {"tabulated_samples", m.tabulated},
+          {"exactly_solved_samples", m.solved_exactly},
+          {"nodes", m.table_nodes},
+          {"failed_nodes", m.failed_nodes},
+          {"accepted_cells", m.accepted_cells},
+          {"unresolved_cells", m.unresolved_cells},
+          {"deepest_level", m.deepest_level},
+          {"node_budget_reached", m.budget_reached},
+          {"varying_inputs", m.active_dims},
+          {"tolerance", m.tolerance},
+          {"check_samples", m.check_samples},
+          {"check_bound", m.check_bound},
+          {"check_over_bound", m.check_over_bound},
+          {"check_max_error_cage_slip", m.max_error_cage_slip},
+          {"check_max_error_roller_slip_min", m.max_error_roller_slip_min},
+          {"check_max_error_roller_slip_max", m.max_error_roller_slip_max},
+          {"check_max_error_half_angle_deg", m.max_error_half_angle_rad * 180.0 / constants::pi}};
+      if (m.check_over_bound > 0)
+        j["slip"]["series"]["warnings"] = {
+            fmt::format("{} of {} check samples differ from their exact solve by more than {} (slip): set [slip] "
+                        "series_method = \"exact\" or a smaller series_table_tolerance",
+                        m.check_over_bound, m.check_samples, m.check_bound)};
+    }
   }
   return j;
 }
@@ -492,7 +533,17 @@ std::string console_table(const Case& c, const Results& r) {
                          100.0 * r.slip->harris->cage_slip, 100.0 * r.slip->harris->roller_slip_min,
                          100.0 * r.slip->harris->roller_slip_max);
   }
-  if (!r.slip_series.empty()) out += fmt::format("slip series: {} samples\n", r.slip_series.size());
+  if (!r.slip_series.empty()) {
+    out += fmt::format("slip series: {} samples\n", r.slip_series.size());
+    const SlipSeriesMethodReport& m = r.slip_series_method;
+    if (m.method == "table")
+      out += fmt::format("  by table: {} samples interpolated from {} exact solves, {} solved exactly; check of {} "
+                         "samples: max |error| cage {:.3g}, roller min {:.3g}, roller max {:.3g} percentage points{}\n",
+                         m.tabulated, m.table_nodes, m.solved_exactly, m.check_samples, 100.0 * m.max_error_cage_slip,
+                         100.0 * m.max_error_roller_slip_min, 100.0 * m.max_error_roller_slip_max,
+                         m.check_over_bound > 0 ? fmt::format(" ({} over the 0.1-point bound)", m.check_over_bound)
+                                                : std::string());
+  }
   if (r.dynamics) {
     const DynamicsSample& a = r.dynamics->average;
     out +=

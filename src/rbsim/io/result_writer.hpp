@@ -12,7 +12,11 @@
 
 namespace rbsim {
 
-nlohmann::json summary_json(const Case& c, const Results& r);
+/// What summary.json holds: everything, or only what scalar_outputs() reads (sweeps and studies): no "inputs"
+/// section and per-contact records cut to the quantities it summarises — the same scalar outputs, faster.
+enum class SummaryScope { full, scalar_outputs };
+
+nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope = SummaryScope::full);
 std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossReport* heat = nullptr);
 /// Time history of every node temperature, the oil heat and the losses.
 std::string thermal_history_csv(const ThermalRunResult& t, double losses_W);

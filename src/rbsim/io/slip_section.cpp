@@ -90,6 +90,18 @@ SlipCase read_slip_section(TableReader& t, const BearingGeometry& bearing) {
   if (series_steps < 24 || series_steps > 100000)
     throw InputError(t.key_path("series_azimuth_steps"), t.shown("series_azimuth_steps") + " must lie in [24, 100000]");
   s.series_azimuth_steps = static_cast<int>(series_steps);
+  const std::string method = t.choice("series_method", {"auto", "exact", "table"}, "auto");
+  s.series_method = method == "exact"   ? SlipSeriesMethod::exact
+                    : method == "table" ? SlipSeriesMethod::table
+                                        : SlipSeriesMethod::automatic;
+  s.series_table_tolerance = t.number_or("series_table_tolerance", s.series_table_tolerance);
+  if (!(s.series_table_tolerance >= 1e-6 && s.series_table_tolerance <= 1e-2))
+    throw InputError(t.key_path("series_table_tolerance"),
+                     t.shown("series_table_tolerance") + " must lie in [1e-6, 0.01] (slip as a fraction)");
+  const long long checks = t.integer_or("series_check_samples", s.series_check_samples);
+  if (checks < 0 || checks > 1000000)
+    throw InputError(t.key_path("series_check_samples"), t.shown("series_check_samples") + " must lie in [0, 1000000]");
+  s.series_check_samples = static_cast<int>(checks);
   t.finish();
   return s;
 }

@@ -105,7 +105,7 @@ std::vector<StudyPoint> run_study(const toml::table& root, unsigned threads) {
           points[i].run = run_slip(cases[i]);
         } else {
           const Results r = run_case(cases[i]);
-          points[i].outputs = scalar_outputs(summary_json(cases[i], r));
+          points[i].outputs = scalar_outputs(summary_json(cases[i], r, SummaryScope::scalar_outputs));
         }
         points[i].ok = true;
       } catch (const std::exception& e) { points[i].error = e.what(); }

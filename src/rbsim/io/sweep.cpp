@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <iomanip>
@@ -196,7 +197,7 @@ void run_points(const toml::table& base, const std::vector<SweepAxis>& axes, std
         }
         const Case c = load_case_table(t);
         const Results r = run_case(c);
-        pt.outputs = scalar_outputs(summary_json(c, r));
+        pt.outputs = scalar_outputs(summary_json(c, r, SummaryScope::scalar_outputs));
         pt.ok = true;
       } catch (const std::exception& e) {
         pt.ok = false;
@@ -272,7 +273,12 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
     for (const std::string& c : columns) {
       const auto it = p.outputs.find(c);
       os << ",";
-      if (it != p.outputs.end() && std::isfinite(it->second)) os << it->second;
+      if (it != p.outputs.end() && std::isfinite(it->second)) {
+        // %.17g as the stream would write it (exact round trip), without the stream's per-number locale work.
+        char text[32];
+        const auto written = std::to_chars(text, text + sizeof text, it->second, std::chars_format::general, 17);
+        os.write(text, written.ptr - text);
+      }
     }
     os << "\n";
   }

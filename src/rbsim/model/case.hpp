@@ -54,6 +54,10 @@ struct ThermalOptions {
   int coupling_max_iterations = 50;
 };
 
+enum class SlipSeriesMethod { automatic, exact, table };
+/// automatic: shorter series are solved exactly (measured crossover: docs/performance.md, P3 series)
+inline constexpr std::size_t slip_series_table_min_samples = 2000000;
+
 /// The [slip] section (docs/case-file.md): P3's cage and roller slip model.
 struct SlipCase {
   SlipOptions options;
@@ -67,6 +71,11 @@ struct SlipCase {
   double roller_mass_kg = 0.0, roller_inertia_kg_m2 = 0.0; ///< 0: solid steel rollers from the geometry
   std::string series_file;       ///< operating conditions over time (CSV), resolved against the case file's folder
   int series_azimuth_steps = 72; ///< orbit steps per sample of a series (cost; accuracy in docs/theory/slip.md)
+  /// How a series is solved: every sample exactly, or from an adaptive table of exact solves checked on a random
+  /// subset (docs/theory/slip.md, "Series by table"); automatic: the table from slip_series_table_min_samples on.
+  SlipSeriesMethod series_method = SlipSeriesMethod::automatic;
+  double series_table_tolerance = 1e-4; ///< slip (fraction) a table cell may differ from its finer nodes
+  int series_check_samples = 1000;      ///< tabulated samples solved exactly to measure the table's error
 };
 
 /// Case-file defaults of the dynamics model (docs/case-file.md, [dynamics]): damped contacts and the fluid's
