@@ -17,6 +17,8 @@ import os
 import sys
 import time
 
+import numpy as np
+
 import rbsim
 from rbsim import calibrate as cal
 from rbsim import sensitivity as sa
@@ -62,9 +64,15 @@ def main():
     calibration = [at("A", CAGE, 0.60), at("A", ROLLER, 0.80)]
     holdout = [at("C", ROLLER, 0.30)]
     print("## Calibration on case A (cold oil), prediction of case C\n")
-    for free in ([INPUTS[0]], [INPUTS[0], INPUTS[3]]):  # μ alone; μ and the clearance (the top two of the ranking)
+    # μ alone; μ and the clearance (the top two of the ranking); μ alone with the band from its posterior (emcee,
+    # 300 steps of 4 walkers, uniform prior on the range) instead of the linearised covariance.
+    for free, mcmc in (([INPUTS[0]], 0), ([INPUTS[0], INPUTS[3]], 0), ([INPUTS[0]], 300)):
         t0 = time.perf_counter()
-        fit = cal.calibrate(case_at("A"), free, calibration, holdout=holdout)
+        fit = cal.calibrate(case_at("A"), free, calibration, holdout=holdout, mcmc_steps=mcmc, seed=7)
+        if mcmc:
+            q = {i.key: np.percentile(fit.posterior[:, k], [2.5, 50, 97.5]) for k, i in enumerate(free)}
+            print("posterior (MCMC): " + ", ".join(f"{k.split('.')[-1]} median {v[1]:.3g}, 95 % {v[0]:.3g}..{v[2]:.3g}"
+                                                   for k, v in q.items()))
         print(", ".join(f"{i.key.split('.')[-1]} = {fit.values[i.key]:.3g} ± {fit.stderr[i.key]:.2g}" for i in free)
               + f"; chi2 {fit.chi2:.3g} on {fit.dof} dof, {fit.evaluations} runs, {time.perf_counter() - t0:.1f} s"
               + (f"; ON A BOUND: {', '.join(fit.at_bound)}" if fit.at_bound else ""))

@@ -143,7 +143,7 @@ class CalibrationResult:
         rows = []
         for m, y, s in zip(measurements, model, sigma_model):
             total = math.hypot(s, m.sigma)
-            rows.append({"output": m.output, "condition": ", ".join(f"{k}={v}" for k, v in m.condition.items()),
+            rows.append({"output": m.output, "label": m.label, "condition": ", ".join(f"{k}={v}" for k, v in m.condition.items()),
                          "measured": m.value, "sigma": m.sigma, "model": y, "model_sigma": s,
                          "z": (y - m.value) / total if total > 0 else float("nan"),
                          "within_95": bool(abs(y - m.value) <= 1.96 * total)})

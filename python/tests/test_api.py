@@ -139,6 +139,18 @@ def test_sweep_dataframe_is_numeric(examples_dir):
     assert frame["losses.total_W"].is_monotonic_increasing
 
 
+def test_sweep_columns_named_with_commas_keep_their_values(examples_dir):
+    # The P0 network's sinks are named "oil convection, elements" etc.: unquoted, such a header split into two
+    # columns and shifted every value after it (the shaft raceway's temperature read as NaN, the outer ring's as
+    # the shaft raceway's).
+    case = os.path.join(examples_dir, "p0_needle_bearing.toml")
+    frame = rbsim.sweep(case, {"operating.radial_load": [2580]})
+    summary = rbsim.run(case).summary
+    assert "thermal.energy.heat_out_by_sink_W.oil convection, elements" in frame.columns
+    for node, value in summary["thermal"]["temperatures_degC"].items():
+        assert frame.loc[0, f"thermal.temperatures_degC.{node}"] == pytest.approx(value, rel=1e-12), node
+
+
 def test_sweep_failed_points_are_not_numbers(examples_dir):
     # a load the solver cannot carry fails that point alone
     frame = rbsim.sweep(os.path.join(examples_dir, "deep_groove_209.toml"),

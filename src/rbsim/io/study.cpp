@@ -15,6 +15,7 @@
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/csv_field.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/scalar_outputs.hpp"
 #include "rbsim/io/toml_edit.hpp"
@@ -124,7 +125,7 @@ std::string outputs_csv(const std::vector<StudyPoint>& points) {
     for (const auto& [k, v] : p.outputs) columns.insert(k);
   std::ostringstream os;
   os << std::setprecision(17) << "variant,operating,status,error";
-  for (const std::string& c : columns) os << "," << c;
+  for (const std::string& c : columns) os << "," << csv_field(c);
   os << "\n";
   for (const StudyPoint& p : points) {
     os << csv_text(p.variant) << "," << csv_text(p.operating) << "," << (p.ok ? "ok" : "failed") << ","

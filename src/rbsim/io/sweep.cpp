@@ -18,6 +18,7 @@
 #include "rbsim/core/units.hpp"
 #include "rbsim/core/workers.hpp"
 #include "rbsim/io/case_loader.hpp"
+#include "rbsim/io/csv_field.hpp"
 #include "rbsim/io/result_writer.hpp"
 #include "rbsim/io/scalar_outputs.hpp"
 #include "rbsim/io/toml_edit.hpp"
@@ -265,7 +266,7 @@ std::string sweep_csv(const std::vector<SweepAxis>& axes, const std::vector<Swee
   os << std::setprecision(17); // exact round trip: the Python data frame holds what was computed
   for (const SweepAxis& a : axes) os << a.column() << ",";
   os << "status,error";
-  for (const std::string& c : columns) os << "," << c;
+  for (const std::string& c : columns) os << "," << csv_field(c);
   os << "\n";
   for (const SweepPoint& p : points) {
     for (std::size_t a = 0; a < axes.size(); ++a) os << number_text(point_number(axes[a], p.values[a])) << ",";
