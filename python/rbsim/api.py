@@ -256,7 +256,8 @@ def slip_series(case: Case | str | os.PathLike | Mapping[str, Any], time, speed,
     """Slip over a series of operating samples given as arrays: time [s], shaft speed [rpm], oil temperature
     [degC], and either the radial load [N] (optional azimuth [deg]) or, with the case's [slip.shaft], the torque
     [N m] (optional bending moments [N m] and disk force [N]). Returns the slip_series.csv table as a DataFrame
-    (failed samples keep their error, their slips NaN)."""
+    (failed samples keep their error, their slips NaN); ``frame.attrs["slip_series_method"]`` tells how it was solved
+    (summary.json's ``slip.series.{method, table, warnings}``: the table's check against exact solves)."""
     c = case if isinstance(case, Case) else load(case)
     columns = {"time_s": time, "shaft_speed_rpm": speed, "oil_temperature_degC": oil_temperature}
     optional = {"torque_Nm": torque, "radial_load_N": radial_load, "load_azimuth_deg": load_azimuth,
@@ -273,10 +274,14 @@ def slip_series(case: Case | str | os.PathLike | Mapping[str, Any], time, speed,
     # repr() of a float round-trips exactly: the C++ side reads the very numbers given.
     for row in zip(*arrays.values()):
         out.write(",".join(repr(float(v)) for v in row) + "\n")
-    text = _rbsim.slip_series(c._json(), c.source_dir, out.getvalue(), threads, progress)
+    text, method = _rbsim.slip_series(c._json(), c.source_dir, out.getvalue(), threads, progress)
     import pandas as pd
 
-    return pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""])
+    frame = pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""])
+    # How the series was solved ("exact", or "table" with the check's largest differences): summary.json's
+    # slip.series.{method, table, warnings}.
+    frame.attrs["slip_series_method"] = json.loads(method)
+    return frame
 
 
 # -- helpers --------------------------------------------------------------------------------------------------

@@ -58,7 +58,7 @@ def _sweep_chunk(case_json: str, source_dir: str, axes: list, first: int, count:
 def _slip_chunk(case_json: str, source_dir: str, series_csv: str) -> str:
     from rbsim import _rbsim as native
 
-    return native.slip_series(case_json, source_dir, series_csv, 1, None)
+    return native.slip_series(case_json, source_dir, series_csv, 1, None)[0]
 
 
 def _chunk_size(client, total: int, chunk_points: int) -> int:

@@ -203,16 +203,20 @@ PYBIND11_MODULE(_rbsim, m) {
         const std::vector<rbsim::SlipSample> samples =
             rbsim::parse_slip_series(series_csv, "series", c.slip.from_shaft);
         const rbsim::ProgressCallback callback = progress_callback(std::move(progress));
-        std::string csv;
+        std::string csv, method;
         {
           py::gil_scoped_release release;
           const rbsim::ProgressScope scope(callback);
-          csv = rbsim::slip_series_csv(rbsim::run_slip_series(c, samples, threads));
+          rbsim::SlipSeriesMethodReport report;
+          csv = rbsim::slip_series_csv(rbsim::run_slip_series(c, samples, threads, &report));
+          method = rbsim::slip_series_method_json(report).dump();
         }
-        return csv;
+        return py::make_tuple(csv, method);
       },
       py::arg("case_json"), py::arg("source_dir"), py::arg("series_csv"), py::arg("threads") = 0,
-      py::arg("progress") = py::none(), "Slip over a series of operating samples (CSV in, CSV out)");
+      py::arg("progress") = py::none(),
+      "Slip over a series of operating samples: (CSV text, JSON of how it was solved, as summary.json's "
+      "slip.series.{method, table, warnings})");
   m.def("example_names", &rbsim::example_names, "The shipped example cases");
   m.def(
       "write_example",

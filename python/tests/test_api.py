@@ -201,6 +201,27 @@ def test_slip_series_on_arrays_equals_the_case_series(examples_dir):
         rbsim.slip_series(case, [0.0, 1.0], [100.0], [40.0], torque=[1.0, 2.0])
 
 
+def test_slip_series_by_table_reports_its_check(examples_dir):
+    case = rbsim.Case.from_file(os.path.join(examples_dir, "p3_startup.toml"))
+    import pandas as pd
+
+    series = pd.read_csv(os.path.join(examples_dir, "p3_startup.csv"), comment="#")
+    args = (series["time_s"].to_numpy(), series["shaft_speed_rpm"].to_numpy(), series["oil_temperature_degC"].to_numpy())
+    kwargs = {"torque": series["torque_Nm"].to_numpy(), "disk_force": series["disk_force_N"].to_numpy()}
+    exact = rbsim.slip_series(case, *args, **kwargs)
+    assert exact.attrs["slip_series_method"] == {"method": "exact"}  # a short series: solved exactly
+    case.set("slip.series_method", "table")
+    case.set("slip.series_check_samples", 50)  # of ~300: the others keep their interpolated values
+    table = rbsim.slip_series(case, *args, **kwargs)
+    method = table.attrs["slip_series_method"]
+    assert method["method"] == "table"
+    assert method["table"]["check_samples"] == 50 and method["table"]["check_over_bound"] == 0
+    assert method["table"]["tabulated_samples"] + method["table"]["exactly_solved_samples"] == len(series)
+    worst = np.nanmax(np.abs(table["cage_slip"].to_numpy() - exact["cage_slip"].to_numpy()))
+    assert 0 < worst < 1e-3  # interpolated, within 0.1 point (the checked samples carry their exact values)
+    assert method["table"]["check_max_error_cage_slip"] < 1e-3
+
+
 def test_progress_callback_reports_a_sweep(examples_dir):
     events = []
     rbsim.sweep(os.path.join(examples_dir, "p2_spindle_pair.toml"), {"operating.inner_ring_speed": "2000:4000:3 rpm"},

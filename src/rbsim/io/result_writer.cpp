@@ -146,6 +146,33 @@ static nlohmann::json energy_json(const EnergyLedger& e) {
           {"heat_out_by_sink_W", e.heat_out_by_sink_W}};
 }
 
+nlohmann::json slip_series_method_json(const SlipSeriesMethodReport& m) {
+  nlohmann::json j = {{"method", m.method}};
+  if (m.method != "table") return j;
+  j["table"] = {{"tabulated_samples", m.tabulated},
+                {"exactly_solved_samples", m.solved_exactly},
+                {"nodes", m.table_nodes},
+                {"failed_nodes", m.failed_nodes},
+                {"accepted_cells", m.accepted_cells},
+                {"unresolved_cells", m.unresolved_cells},
+                {"deepest_level", m.deepest_level},
+                {"node_budget_reached", m.budget_reached},
+                {"varying_inputs", m.active_dims},
+                {"tolerance", m.tolerance},
+                {"check_samples", m.check_samples},
+                {"check_bound", m.check_bound},
+                {"check_over_bound", m.check_over_bound},
+                {"check_max_error_cage_slip", m.max_error_cage_slip},
+                {"check_max_error_roller_slip_min", m.max_error_roller_slip_min},
+                {"check_max_error_roller_slip_max", m.max_error_roller_slip_max},
+                {"check_max_error_half_angle_deg", m.max_error_half_angle_rad * rad_to_deg}};
+  if (m.check_over_bound > 0)
+    j["warnings"] = {fmt::format("{} of {} check samples differ from their exact solve by more than {} (slip): set "
+                                 "[slip] series_method = \"exact\" or a smaller series_table_tolerance",
+                                 m.check_over_bound, m.check_samples, m.check_bound)};
+  return j;
+}
+
 nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope) {
   const bool full = scope == SummaryScope::full;
   nlohmann::json j;
@@ -400,33 +427,7 @@ nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope)
                    {"duration_s", rows.back().sample.time_s - rows.front().sample.time_s},
                    {"max_cage_slip", max_cage},
                    {"max_roller_slip", max_roller}}}};
-    const SlipSeriesMethodReport& m = r.slip_series_method;
-    j["slip"]["series"]["method"] = m.method;
-    if (m.method == "table") {
-      j["slip"]["series"]["table"] = {
-          {"tabulated_samples", m.tabulated},
-          {"exactly_solved_samples", m.solved_exactly},
-          {"nodes", m.table_nodes},
-          {"failed_nodes", m.failed_nodes},
-          {"accepted_cells", m.accepted_cells},
-          {"unresolved_cells", m.unresolved_cells},
-          {"deepest_level", m.deepest_level},
-          {"node_budget_reached", m.budget_reached},
-          {"varying_inputs", m.active_dims},
-          {"tolerance", m.tolerance},
-          {"check_samples", m.check_samples},
-          {"check_bound", m.check_bound},
-          {"check_over_bound", m.check_over_bound},
-          {"check_max_error_cage_slip", m.max_error_cage_slip},
-          {"check_max_error_roller_slip_min", m.max_error_roller_slip_min},
-          {"check_max_error_roller_slip_max", m.max_error_roller_slip_max},
-          {"check_max_error_half_angle_deg", m.max_error_half_angle_rad * 180.0 / constants::pi}};
-      if (m.check_over_bound > 0)
-        j["slip"]["series"]["warnings"] = {
-            fmt::format("{} of {} check samples differ from their exact solve by more than {} (slip): set [slip] "
-                        "series_method = \"exact\" or a smaller series_table_tolerance",
-                        m.check_over_bound, m.check_samples, m.check_bound)};
-    }
+    j["slip"]["series"].update(slip_series_method_json(r.slip_series_method));
   }
   return j;
 }

@@ -17,6 +17,8 @@ namespace rbsim {
 enum class SummaryScope { full, scalar_outputs };
 
 nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope = SummaryScope::full);
+/// How a slip series was solved (summary.json `slip.series.{method, table, warnings}`).
+nlohmann::json slip_series_method_json(const SlipSeriesMethodReport& m);
 std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossReport* heat = nullptr);
 /// Time history of every node temperature, the oil heat and the losses.
 std::string thermal_history_csv(const ThermalRunResult& t, double losses_W);
