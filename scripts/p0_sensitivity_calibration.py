@@ -95,12 +95,7 @@ def main():
         print(f"{name} = {fit.values[free.key]:.4g} ± {fit.stderr[free.key]:.2g} (95 %: {low:.4g}..{high:.4g}); "
               f"{fit.evaluations} runs, {fit.seconds:.1f} s" + (f"; ON A BOUND: {', '.join(fit.at_bound)}"
                                                                 if fit.at_bound else ""))
-        for row in fit.calibration_table().itertuples():
-            print(f"  calibration {row.label}: measured {row.measured} -> fitted {row.model:.2f}")
-        for row in fit.holdout_table().itertuples():
-            print(f"  hold-out {row.label}: measured {row.measured} ± {row.sigma}, predicted {row.model:.2f} ± "
-                  f"{row.model_sigma:.2f} -> {'within' if row.within_95 else 'OUTSIDE'} the 95 % band "
-                  f"(z = {row.z:.1f})")
+        print("\n".join(fit.report_lines()))
     with open(os.path.join(a.out, "p0_sensitivity_calibration.json"), "w") as f:
         json.dump(report, f, indent=2, default=lambda x: x.item() if hasattr(x, "item") else str(x))
     return 0

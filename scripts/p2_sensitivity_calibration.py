@@ -89,13 +89,7 @@ def main():
                                       for k, v in entry["free"].items())
               + f"; chi2 {fit.chi2:.3g} on {fit.dof} dof, {fit.evaluations} runs, {fit.seconds:.1f} s"
               + (f"; ON A BOUND: {', '.join(fit.at_bound)}" if fit.at_bound else ""))
-        for row in fit.calibration_table().itertuples():
-            print(f"  calibration {row.output.split('.')[-1]} 1000 rpm: measured {row.measured} -> fitted "
-                  f"{row.model:.2f}")
-        for row in fit.holdout_table().itertuples():
-            print(f"  hold-out {row.output.split('.')[-1]} 10 000 rpm: measured {row.measured} ± {row.sigma}, "
-                  f"predicted {row.model:.2f} ± {row.model_sigma:.2f} -> "
-                  f"{'within' if row.within_95 else 'OUTSIDE'} the 95 % band (z = {row.z:.1f})")
+        print("\n".join(fit.report_lines()))
     with open(os.path.join(a.out, "p2_sensitivity_calibration.json"), "w") as f:
         json.dump(report, f, indent=2, default=lambda x: x.item() if hasattr(x, "item") else str(x))
     return 0

@@ -59,7 +59,7 @@ def main():
         print(f"  ({s.evaluations} runs, {s.failed} failed, {s.seconds:.1f} s)\n")
 
     def at(name, output, value):
-        return cal.Measurement(output, value, SIGMA, CASES[name])
+        return cal.Measurement(output, value, SIGMA, CASES[name], label=f"{output.split('.')[-1]} case {name}")
 
     calibration = [at("A", CAGE, 0.60), at("A", ROLLER, 0.80)]
     holdout = [at("C", ROLLER, 0.30)]
@@ -76,12 +76,7 @@ def main():
         print(", ".join(f"{i.key.split('.')[-1]} = {fit.values[i.key]:.3g} ± {fit.stderr[i.key]:.2g}" for i in free)
               + f"; chi2 {fit.chi2:.3g} on {fit.dof} dof, {fit.evaluations} runs, {time.perf_counter() - t0:.1f} s"
               + (f"; ON A BOUND: {', '.join(fit.at_bound)}" if fit.at_bound else ""))
-        for row in fit.calibration_table().itertuples():
-            print(f"  calibration {row.output.split('.')[-1]} case A: measured {row.measured} -> {row.model:.3f}")
-        for row in fit.holdout_table().itertuples():
-            print(f"  hold-out {row.output.split('.')[-1]} case C: measured {row.measured} ± {row.sigma}, predicted "
-                  f"{row.model:.3f} ± {row.model_sigma:.3f} -> {'within' if row.within_95 else 'OUTSIDE'} the 95 % "
-                  f"band (z = {row.z:.1f})")
+        print("\n".join(fit.report_lines(digits=3)))
     return 0
 
 

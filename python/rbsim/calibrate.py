@@ -143,7 +143,8 @@ class CalibrationResult:
         rows = []
         for m, y, s in zip(measurements, model, sigma_model):
             total = math.hypot(s, m.sigma)
-            rows.append({"output": m.output, "label": m.label, "condition": ", ".join(f"{k}={v}" for k, v in m.condition.items()),
+            rows.append({"output": m.output, "label": m.label or m.output,
+                         "condition": ", ".join(f"{k}={v}" for k, v in m.condition.items()),
                          "measured": m.value, "sigma": m.sigma, "model": y, "model_sigma": s,
                          "z": (y - m.value) / total if total > 0 else float("nan"),
                          "within_95": bool(abs(y - m.value) <= 1.96 * total)})
@@ -157,6 +158,16 @@ class CalibrationResult:
         """The hold-out data against the prediction; within_95: |model - measured| within 1.96 sqrt(s_model^2 +
         s_measured^2)."""
         return self._table(self.holdout, self.predicted, self.predicted_sigma)
+
+    def report_lines(self, digits: int = 2) -> list[str]:
+        """One line per calibration datum (measured -> fitted) and per hold-out datum (measured, predicted with its
+        band, and whether it falls within the 95 % band), each named by its measurement's label."""
+        lines = [f"  calibration {r.label}: measured {r.measured} -> fitted {r.model:.{digits}f}"
+                 for r in self.calibration_table().itertuples()]
+        lines += [f"  hold-out {r.label}: measured {r.measured} ± {r.sigma}, predicted {r.model:.{digits}f} ± "
+                  f"{r.model_sigma:.{digits}f} -> {'within' if r.within_95 else 'OUTSIDE'} the 95 % band (z = {r.z:.1f})"
+                  for r in self.holdout_table().itertuples()]
+        return lines
 
 
 def _propagate(model: _Model, theta: np.ndarray, cov: np.ndarray, steps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

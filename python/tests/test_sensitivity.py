@@ -161,6 +161,9 @@ def test_calibration_names_its_data_and_predicts_the_holdout_within_its_band():
     assert np.all(table["model_sigma"] > 0)
     assert table["within_95"].all(), table
     assert fit.dof == 2 and math.isfinite(fit.reduced_chi2)
+    lines = fit.report_lines()  # the scripts' printout: one line per datum, named, with the band's verdict
+    assert len(lines) == 6 and sum(line.startswith("  hold-out") for line in lines) == 2
+    assert all("within the 95 % band" in line for line in lines if line.startswith("  hold-out"))
 
 
 def test_calibration_posterior_by_mcmc_agrees_with_the_covariance():
