@@ -419,7 +419,6 @@ double temperature_rise(TableReader& t, const char* key) {
 /// negative: a loose fit).
 FitOptions read_fits(TableReader& f, const Material& ring_material) {
   FitOptions o;
-  o.given = true;
   const auto seat = [&](const char* key, std::string* cls, double* interference) {
     if (!f.has(key)) return;
     const std::string text = f.string(key);

@@ -68,17 +68,23 @@ EquivalentLoad dynamic_equivalent_load(const BearingGeometry& g, const BasicRati
   return q;
 }
 
-double static_equivalent_load(const BearingGeometry& g, const BasicRatings& r, double Fr, double Fa) {
+double single_row_static_equivalent_load(BearingType type, double alpha_rad, double Fr, double Fa) {
   Fr = std::abs(Fr), Fa = std::abs(Fa);
-  if (!is_ball(g.type)) return Fr;
-  double X0 = iso_tables::number("static_xy.X0_deep_groove"), Y0 = iso_tables::number("static_xy.Y0_deep_groove");
-  if (g.type != BearingType::deep_groove_ball) {
-    const double deg = r.alpha_rad * 180.0 / constants::pi;
-    const bool dbl = double_row(g);
-    X0 = iso_tables::number(dbl ? "static_xy.X0_double" : "static_xy.X0_single");
-    Y0 = (dbl ? 2.0 : 1.0) * iso_tables::interpolate("static_xy", "alpha_deg", "Y0_single", deg);
-  }
-  return std::max(Fr, X0 * Fr + Y0 * Fa);
+  if (!is_ball(type)) return Fr;
+  if (type == BearingType::deep_groove_ball)
+    return std::max(Fr, iso_tables::number("static_xy.X0_deep_groove") * Fr +
+                            iso_tables::number("static_xy.Y0_deep_groove") * Fa);
+  const double Y0 = iso_tables::interpolate("static_xy", "alpha_deg", "Y0_single", alpha_rad * 180.0 / constants::pi);
+  return std::max(Fr, iso_tables::number("static_xy.X0_single") * Fr + Y0 * Fa);
+}
+
+double static_equivalent_load(const BearingGeometry& g, const BasicRatings& r, double Fr, double Fa) {
+  if (!double_row(g) || g.type == BearingType::deep_groove_ball || !is_ball(g.type))
+    return single_row_static_equivalent_load(g.type, r.alpha_rad, Fr, Fa);
+  Fr = std::abs(Fr), Fa = std::abs(Fa); // a pair or a split inner ring as one double-row bearing
+  const double Y0 =
+      2.0 * iso_tables::interpolate("static_xy", "alpha_deg", "Y0_single", r.alpha_rad * 180.0 / constants::pi);
+  return std::max(Fr, iso_tables::number("static_xy.X0_double") * Fr + Y0 * Fa);
 }
 
 } // namespace rbsim

@@ -17,4 +17,8 @@ EquivalentLoad dynamic_equivalent_load(const BearingGeometry& g, const BasicRati
 /// Static equivalent radial load P_0 = max(F_r, X_0 F_r + Y_0 F_a).
 double static_equivalent_load(const BearingGeometry& g, const BasicRatings& r, double Fr_N, double Fa_N);
 
+/// The same for one row of `type` at contact angle `alpha_rad` (ISO 76 Table 3's single-row factors; rollers: F_r).
+/// Also Palmgren's load term takes its static equivalent load from here (losses/whole_bearing.cpp).
+double single_row_static_equivalent_load(BearingType type, double alpha_rad, double Fr_N, double Fa_N);
+
 } // namespace rbsim

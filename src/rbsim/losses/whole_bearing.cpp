@@ -7,6 +7,7 @@
 #include "rbsim/core/database.hpp"
 #include "rbsim/core/embedded_data.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/life/equivalent_load.hpp"
 #include "rbsim/losses/static_capacity.hpp"
 
 #include <fmt/format.h>
@@ -28,18 +29,6 @@ double number_at(const toml::table& t, std::string_view path) {
   const auto v = t.at_path(path).value<double>();
   if (!v) throw ModelError("data file entry '" + std::string(path) + "' is missing");
   return *v;
-}
-
-/// ISO 76 static equivalent load factors: X0 = 0.6, Y0 = 0.5 (deep groove); angular contact X0 = 0.5 with
-/// Y0 from 0.46 at 15 deg to 0.26 at 40 deg (ISO 76 Table 3, linear in between).
-double static_equivalent_load(BearingType t, double alpha, double Fr, double Fa) {
-  double X0 = 0.6, Y0 = 0.5;
-  if (t != BearingType::deep_groove_ball) {
-    const double deg = std::clamp(alpha * 180.0 / constants::pi, 15.0, 40.0);
-    X0 = 0.5;
-    Y0 = 0.46 + (0.26 - 0.46) * (deg - 15.0) / 25.0;
-  }
-  return std::max(Fr, X0 * Fr + Y0 * std::abs(Fa));
 }
 
 /// Radial and axial load of each row, from the element loads of the solved state.
@@ -90,7 +79,7 @@ LossReport palmgren_losses(const LossContext& c) {
     double f1 = c.options.palmgren_f1, P1 = Fr[row];
     if (is_ball(g.type)) {
       if (f1 <= 0.0) {
-        const double Fs = static_equivalent_load(g.type, alpha[row], Fr[row], Fa[row]);
+        const double Fs = single_row_static_equivalent_load(g.type, alpha[row], Fr[row], Fa[row]);
         f1 = number_at(palmgren_data(), "f1." + type + ".z") *
              std::pow(std::max(Fs, 0.0) / C0_row, number_at(palmgren_data(), "f1." + type + ".y"));
       }

@@ -15,7 +15,6 @@ double thermal_clearance_reduction_m(const BearingGeometry& g, double dT_inner_K
 
 /// The [fits] section (docs/case-file.md).
 struct FitOptions {
-  bool given = false;
   std::string shaft_class;           ///< ISO 286 class of the shaft seat ("k5"); empty: shaft_interference
   std::string housing_class;         ///< ISO 286 class of the housing seat ("J7"); empty: housing_interference
   double shaft_interference_m = 0.0; ///< diametral; negative: a loose fit (no effect on the clearance)
