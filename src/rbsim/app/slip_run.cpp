@@ -374,7 +374,6 @@ std::vector<SlipSeriesRow> run_slip_series(const Case& c, const std::vector<Slip
   SlipOptions options = c.slip.options;
   options.azimuth_steps = c.slip.series_azimuth_steps;
   SlipSeriesMethodReport method;
-  method.samples = samples.size();
   std::vector<std::size_t> exact;
   if (use_table(c, samples.size())) {
     tabulate_series(c, b, options, rows, threads, exact, method);

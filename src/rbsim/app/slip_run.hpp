@@ -38,8 +38,8 @@ struct SlipSeriesRow {
 
 /// How a series was solved, and the table's error measured against exact solves of a random subset.
 struct SlipSeriesMethodReport {
-  std::string method = "exact";                               ///< "exact" or "table"
-  std::size_t samples = 0, tabulated = 0, solved_exactly = 0; ///< checked samples count as tabulated
+  std::string method = "exact";                  ///< "exact" or "table"
+  std::size_t tabulated = 0, solved_exactly = 0; ///< checked samples count as tabulated
   std::size_t table_nodes = 0, failed_nodes = 0, accepted_cells = 0, unresolved_cells = 0;
   int deepest_level = 0;
   bool budget_reached = false; ///< automatic: the table stopped refining at one node per two samples

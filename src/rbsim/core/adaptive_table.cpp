@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <unordered_map>
+#include <unordered_set>
 
 #include "rbsim/core/workers.hpp"
 
@@ -165,11 +166,11 @@ private:
   /// Evaluates the cells' nodes not yet known; false (nothing evaluated) when that would pass max_evaluations.
   bool evaluate_nodes(const std::vector<Cell>& cells, const TableEvaluatorFactory& make_evaluator) {
     std::vector<Key> new_keys;
-    std::unordered_map<Key, char, KeyHash> seen;
+    std::unordered_set<Key, KeyHash> seen;
     for (const Cell& c : cells)
       for (std::size_t m = 0; m < nodes_per_cell_; ++m) {
         const Key key = node_key(c, m);
-        if (!slot_.count(key) && seen.emplace(key, 0).second) new_keys.push_back(key);
+        if (!slot_.count(key) && seen.insert(key).second) new_keys.push_back(key);
       }
     if (o_.max_evaluations > 0 && node_ok_.size() + new_keys.size() > o_.max_evaluations) return false;
     std::vector<std::pair<Key, std::uint32_t>> missing;
