@@ -103,6 +103,7 @@ add_library(rbsim SHARED
   src/rbsim/dynamics/stiff_integrator.cpp
   src/rbsim/dynamics/needle_dynamics.cpp
   src/rbsim/dynamics/ball_dynamics.cpp
+  src/rbsim/contact/film_series_contact.cpp
   src/rbsim/slip/load_zone.cpp
   src/rbsim/slip/shaft_loads.cpp
   src/rbsim/slip/cage_friction.cpp

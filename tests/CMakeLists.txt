@@ -16,7 +16,7 @@ function(rbsim_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-rbsim_gtest(unit_tests unit/test_units.cpp unit/test_adaptive_table.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp
+rbsim_gtest(unit_tests unit/test_units.cpp unit/test_film_series_contact.cpp unit/test_adaptive_table.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp
             unit/test_traction.cpp unit/test_correlations.cpp unit/test_result_writer.cpp
             unit/test_fem_plugin.cpp)
 rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_film.cpp

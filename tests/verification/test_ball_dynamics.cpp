@@ -39,6 +39,35 @@ TEST(BallDynamics, StartsAtTheQuasiStaticContactForces) {
   }
 }
 
+// The start gathers the balls gently: at P1 condition 1 the free quasi-static balls orbit at 759-848 rad/s round
+// the load zone; started at those speeds the fastest hit their pocket walls at ~6 m/s within 40 us (2e4 N) and threw
+// the cage into its land (3.7e4 N). Started at one orbital speed (the cage's), no pocket force over the first
+// 0.5 ms (an eighth of a revolution) exceeds a ball's centrifugal force and the cage stays off its land.
+TEST(BallDynamics, StartsWithoutPocketImpacts) {
+  Case c = p1_case();
+  c.operating.radial_load_N = 2611.0;
+  c.operating.axial_load_N = 3123.0;
+  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  BallDynamicsOptions o = c.dynamics.ball;
+  o.oil_volume_fraction = c.losses.oil_volume_fraction;
+  BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
+  std::vector<double> y = m.initial_state(q);
+  StiffIntegrator integ = make_dynamics_integrator(m, c.dynamics);
+  integ.reset(0.0, y.data());
+  const double orbit = y[m.layout().cage_start() + 9];
+  const double centrifugal = c.bearing.element_mass_kg() * orbit * orbit * 0.5 * c.bearing.pitch_diameter_m;
+  double pocket = 0.0, land = 0.0;
+  BallDynamicsSnapshot s;
+  for (int k = 1; k <= 50; ++k) {
+    integ.advance_to(1e-5 * k, y.data());
+    m.snapshot(1e-5 * k, y.data(), s);
+    for (const BallDynamicsSnapshot::Ball& b : s.balls) pocket = std::max(pocket, b.pocket_force_N);
+    land = std::max(land, s.cage_land_force_N);
+  }
+  EXPECT_LT(pocket, centrifugal);
+  EXPECT_EQ(land, 0.0);
+}
+
 // Under a pure axial load at moderate speed (4000 rpm: centrifugal forces 6 % of those at 16 000 rpm) every ball
 // carries the same load at the same angles: the cage turns at the quasi-static (race-control) orbital speed, within
 // 1 % of the epicyclic speed at the nominal angle, and the mean contact forces are the quasi-static ones (the

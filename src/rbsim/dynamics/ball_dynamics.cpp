@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "rbsim/contact/film_series_contact.hpp"
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
 #include "rbsim/ehl/film.hpp"
@@ -150,23 +151,10 @@ void BallDynamicsModel::normal_force(const Groove& G, double x, double film1, do
     *k = 1.5 * G.K * sq;
     return;
   }
-  // P1 eq. 1 read with its film term (docs/theory/ball_dynamics.md): the approach x of the curvature centres is
-  // the Hertz deflection less the film, x = (Q/K)^(2/3) - h(Q), h = film1 Q^-0.067. In q = ln Q the right side is
-  // increasing and convex, so Newton converges from any start; its slope gives the series stiffness of P1 eq. 2,
-  // dQ/dx = 1/(1/K_l + 1/K_w) with K_l = dQ/d(delta_H), K_w = Q/(0.067 h).
-  const double lnK = std::log(G.K);
-  double q = x > 0.0 ? lnK + 1.5 * std::log(x) : (std::log(film1) - std::log(std::max(-x, 1e-15))) / film_load_exponent;
-  double gp = 1.0;
-  for (int it = 0; it < 60; ++it) {
-    const double hertz = std::exp((2.0 / 3.0) * (q - lnK)), film = film1 * std::exp(-film_load_exponent * q);
-    const double gval = hertz - film - x;
-    gp = (2.0 / 3.0) * hertz + film_load_exponent * film;
-    const double dq = std::clamp(gval / gp, -20.0, 20.0);
-    q -= dq;
-    if (std::abs(dq) < 1e-12) break;
-  }
-  *Q = std::exp(q);
-  *k = *Q / gp;
+  // P1 eq. 1 read with its film term (docs/theory/ball_dynamics.md): Hertz in series with the film.
+  const FilmSeriesContact fc = film_series_contact(G.K, film1, film_load_exponent, x);
+  *Q = fc.load_N;
+  *k = fc.stiffness_N_per_m;
 }
 
 void BallDynamicsModel::raceway(const Groove& G, const double* c, const double* v, const double* w,
@@ -512,6 +500,20 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
 
 namespace rbsim {
 
+double BallDynamicsModel::common_orbital_speed_rad_s(const QuasiStaticResult& q) const {
+  // The inner ring drives the ball set through its loaded contacts: their speeds weighted by the inner loads; the
+  // plain mean when no ball touches the inner ring.
+  double weighted = 0.0, weight = 0.0, mean = 0.0;
+  for (const ElementReport& e : q.elements) {
+    const double load = e.inner.load_N + e.inner_second.load_N;
+    weighted += load * e.orbital_speed_rad_s;
+    weight += load;
+    mean += e.orbital_speed_rad_s / static_cast<double>(q.elements.size());
+  }
+  if (q.elements.empty()) return epicyclic_cage_speed_rad_s();
+  return weight > 0.0 ? weighted / weight : mean;
+}
+
 std::vector<double> BallDynamicsModel::initial_state(const QuasiStaticResult& q) const {
   std::vector<double> y(layout_.size(), 0.0);
   const int Z = layout_.balls;
@@ -523,18 +525,26 @@ std::vector<double> BallDynamicsModel::initial_state(const QuasiStaticResult& q)
     y[6] = q.tilt_y_rad;
     y[7] = q.tilt_z_rad;
   }
+  // The quasi-static balls are free: each orbits at its own race-control speed (P1 condition 1: 759-848 rad/s round
+  // the orbit). In the cage they share one mean orbital speed; started at their own, the fastest reach their pocket
+  // walls at ~6 m/s within 40 us (2e4 N impacts that threw the cage 50 um into its land at 3.7e4 N and stalled
+  // CVODE). So every ball starts at the common speed, with its quasi-static cage-frame angular velocity scaled by the
+  // same ratio: with the outer ring fixed, the outer contact's kinematics is linear in (orbit, spin), so its rolling
+  // and spin are kept and the speed change appears as sliding on the inner ring, as in the running bearing.
+  const double w_common = common_orbital_speed_rad_s(q);
   for (int j = 0; j < Z; ++j) {
     const ElementReport& e = q.elements[j];
     double* b = y.data() + BallDynamicsLayout::ball(j);
-    const double cp = std::cos(e.azimuth_rad), sp = std::sin(e.azimuth_rad), w_m = e.orbital_speed_rad_s;
+    const double cp = std::cos(e.azimuth_rad), sp = std::sin(e.azimuth_rad);
+    const double scale = e.orbital_speed_rad_s != 0.0 ? w_common / e.orbital_speed_rad_s : 1.0;
     b[0] = e.centre_axial_m;
     b[1] = e.centre_radius_m * cp;
     b[2] = e.centre_radius_m * sp;
     // The load pattern stands still while the balls move through it: v = omega_m dc/dpsi (set below).
     // The quasi-static ball angular velocity is in the cage frame, which turns at omega_m about the axis.
-    b[6] = e.spin_axial_rad_s + w_m;
-    b[7] = e.spin_radial_rad_s * cp;
-    b[8] = e.spin_radial_rad_s * sp;
+    b[6] = scale * e.spin_axial_rad_s + w_common;
+    b[7] = scale * e.spin_radial_rad_s * cp;
+    b[8] = scale * e.spin_radial_rad_s * sp;
   }
   // Ball velocities from the azimuthal derivative of the quasi-static centres (trigonometric interpolation of the
   // Z equally spaced balls), so that a ball rides along the tilted or displaced ring's groove as it orbits.
@@ -554,12 +564,9 @@ std::vector<double> BallDynamicsModel::initial_state(const QuasiStaticResult& q)
         slope[j] += weight * k * (-a * std::sin(k * psi) + bsin * std::cos(k * psi));
       }
     }
-    for (int j = 0; j < Z; ++j) y[BallDynamicsLayout::ball(j) + 3 + i] = q.elements[j].orbital_speed_rad_s * slope[j];
+    for (int j = 0; j < Z; ++j) y[BallDynamicsLayout::ball(j) + 3 + i] = w_common * slope[j];
   }
-  if (o_.cage) {
-    double* c = y.data() + layout_.cage_start();
-    c[9] = q.elements.empty() ? epicyclic_cage_speed_rad_s() : q.elements.front().orbital_speed_rad_s;
-  }
+  if (o_.cage) y[layout_.cage_start() + 9] = w_common;
   return y;
 }
 

@@ -79,8 +79,11 @@ public:
 
   [[nodiscard]] const BallDynamicsLayout& layout() const { return layout_; }
   /// The quasi-static equilibrium as a state: ring at its displacement, balls at their centres rolling as the
-  /// quasi-static kinematics, cage concentric turning at the first ball's orbital speed.
+  /// quasi-static kinematics but all at one orbital speed, cage concentric turning at it.
   [[nodiscard]] std::vector<double> initial_state(const QuasiStaticResult& equilibrium) const;
+  /// The balls' shared orbital speed at the start (and the cage's): the quasi-static balls' speeds weighted by their
+  /// inner-ring loads.
+  [[nodiscard]] double common_orbital_speed_rad_s(const QuasiStaticResult& equilibrium) const;
   bool rhs(double t, const double* y, double* ydot);
   /// Dense column-major Jacobian by coloured finite differences (balls interact only through rings and cage).
   bool jacobian(double t, const double* y, const double* f, double* J, double* w1, double* w2);

@@ -23,6 +23,18 @@ void check(int flag, const char* what) {
     throw SolverError(os.str());
   }
 }
+/// KLU's refactorisation keeps the pivot order of the matrix first factored. When an entry it pivots on is exactly
+/// zero in a later Newton matrix (a pocket or land coupling of the pattern with the contact open), the
+/// refactorisation fails and SUNDIALS reports a recoverable failure without refactoring: CVODE cuts the step, the
+/// Newton matrix tends to I with the old pivots off its diagonal, and every smaller step fails too (P1 condition 5:
+/// "corrector convergence test failed repeatedly" at h = 1.5e-66 s). On a failed set-up the factorisation is
+/// therefore redone from scratch (ordering and pivots of the matrix at hand) before the failure is passed on.
+int klu_setup_with_fresh_pivots(SUNLinearSolver S, SUNMatrix A) {
+  const int flag = SUNLinSolSetup_KLU(S, A);
+  if (flag == SUNLS_SUCCESS) return flag;
+  if (SUNLinSol_KLUReInit(S, A, SUNSparseMatrix_NNZ(A), SUNKLU_REINIT_PARTIAL) != SUNLS_SUCCESS) return flag;
+  return SUNLinSolSetup_KLU(S, A);
+}
 } // namespace
 
 int StiffIntegrator::cvode_rhs(double t, N_Vector y, N_Vector ydot, void* self) {
@@ -92,9 +104,14 @@ StiffIntegrator::StiffIntegrator(int n, Rhs rhs, const StiffIntegratorOptions& o
   if (!mem_) throw SolverError("stiff integrator: CVodeCreate failed");
   check(CVodeInit(mem_.get(), cvode_rhs, 0.0, y_.get()), "CVodeInit");
   check(CVodeSetUserData(mem_.get(), this), "CVodeSetUserData");
-  // Failures are reported by advance_to with the state; CVODE's own printing to stderr is switched off.
+  // Failures are reported by advance_to with the state and CVODE's own message (which names the step size that
+  // failed, not the last one that passed); CVODE's printing to stderr is switched off.
   check(CVodeSetErrHandlerFn(
-            mem_.get(), [](int, const char*, const char*, char*, void*) {}, nullptr),
+            mem_.get(),
+            [](int, const char*, const char*, char* message, void* self) {
+              static_cast<StiffIntegrator*>(self)->last_message_ = message != nullptr ? message : "";
+            },
+            this),
         "CVodeSetErrHandlerFn");
   // Error weights by our own function, 1/(rtol |y| + atol): the same as CVODE's, but rtol can be tightened for a
   // recovery and restored without touching CVODE's tolerance set-up.
@@ -117,6 +134,7 @@ StiffIntegrator::StiffIntegrator(int n, Rhs rhs, const StiffIntegratorOptions& o
     dense_jacobian_.assign(static_cast<std::size_t>(n) * n, 0.0);
     A_.reset(SUNSparseMatrix(n, n, static_cast<sunindextype>(p.row_index.size()), CSC_MAT, ctx_.get()));
     LS_.reset(SUNLinSol_KLU(y_.get(), A_.get(), ctx_.get()));
+    if (LS_) LS_->ops->setup = klu_setup_with_fresh_pivots;
   } else {
     A_.reset(SUNDenseMatrix(n, n, ctx_.get()));
     LS_.reset(SUNLinSol_Dense(y_.get(), A_.get(), ctx_.get()));
@@ -141,6 +159,7 @@ void StiffIntegrator::reset(double t0, const double* y0) {
 void StiffIntegrator::advance_to(double t, double* y) {
   sunrealtype reached = t_;
   int flag = 0;
+  last_message_.clear();
   for (int attempt = 0;; ++attempt) {
     if (options_.stop_at_outputs) check(CVodeSetStopTime(mem_.get(), t), "CVodeSetStopTime");
     flag = CVode(mem_.get(), t, y_.get(), &reached, CV_NORMAL);
@@ -165,6 +184,7 @@ void StiffIntegrator::advance_to(double t, double* y) {
       os << ", after " << options_.recovery_attempts << " restarts with 10x tighter tolerances";
     os << ")";
     std::free(name);
+    if (!last_message_.empty()) os << "; CVODE: " << last_message_;
     if (describe_) os << " from " << describe_(N_VGetArrayPointer(y_.get()));
     throw SolverError(os.str());
   }

@@ -91,6 +91,7 @@ private:
   sundials::LinearSolver LS_;
   sundials::Cvode mem_;
   std::vector<double> dense_jacobian_; ///< the user's dense Jacobian before it is gathered into the sparse pattern
+  std::string last_message_;           ///< CVODE's last error message (its error handler)
 };
 
 } // namespace rbsim
