@@ -68,6 +68,28 @@ TEST(BallDynamics, StartsWithoutPocketImpacts) {
   EXPECT_EQ(land, 0.0);
 }
 
+// The recorded states carry the forces that are integrated: the snapshot's right-hand side equals the integrator's
+// to the bit, at a slow state (1000 rpm) where the film parameter lies in the mixed range and the asperity share
+// depends on it (the recorded states took Lambda from Hamrock-Dowson's minimum film, the integration from the
+// central film, until 2026-12-17).
+TEST(BallDynamics, RecordedStatesCarryTheIntegratedForces) {
+  Case c = p1_case();
+  c.operating.inner_speed_rad_s = 1000.0 * 2.0 * 3.14159265358979323846 / 60.0;
+  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, c.dynamics.ball);
+  const std::vector<double> y = m.initial_state(q);
+  std::vector<double> f(y.size()), recorded(y.size());
+  ASSERT_TRUE(m.rhs(0.0, y.data(), f.data()));
+  BallDynamicsSnapshot s;
+  m.snapshot(0.0, y.data(), s, recorded.data());
+  int mixed = 0;
+  for (const BallDynamicsSnapshot::Ball& b : s.balls)
+    for (const BallDynamicsSnapshot::ContactState* k : {&b.inner[0], &b.inner[1], &b.outer})
+      if (k->loaded && k->lambda > 0.4 && k->lambda < 3.0) ++mixed;
+  EXPECT_GT(mixed, 0);
+  for (std::size_t k = 0; k < y.size(); ++k) EXPECT_EQ(recorded[k], f[k]) << k;
+}
+
 // Under a pure axial load at moderate speed (4000 rpm: centrifugal forces 6 % of those at 16 000 rpm) every ball
 // carries the same load at the same angles: the cage turns at the quasi-static (race-control) orbital speed, within
 // 1 % of the epicyclic speed at the nominal angle, and the mean contact forces are the quasi-static ones (the

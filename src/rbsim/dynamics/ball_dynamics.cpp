@@ -78,6 +78,8 @@ BallDynamicsModel::BallDynamicsModel(const BearingGeometry& g, const Lubricant& 
   const double alpha0 = g.free_contact_angle_rad(), s = std::sin(alpha0), c = std::cos(alpha0);
   const double ri0 = g.inner_groove_radius_m - 0.5 * D_, ro0 = g.outer_groove_radius_m - 0.5 * D_, Rc = 0.5 * dm_;
   const double gamma = D_ * c / dm_;
+  // Pure rolling with the outer ring fixed at the free contact angle: u = omega_i (d_m^2 - D^2 cos^2 alpha)/(4 d_m).
+  const double nominal_entrainment = std::abs(op.inner_speed_rad_s) * (dm_ * dm_ - D_ * D_ * c * c) / (4.0 * dm_);
   const auto make = [&](double xi, double eta, double free, bool inner) {
     Groove G;
     G.xi = xi, G.eta = eta, G.free_distance = free, G.inner = inner;
@@ -96,6 +98,20 @@ BallDynamicsModel::BallDynamicsModel(const BearingGeometry& g, const Lubricant& 
     G.film_coefficient = 2.69 * G.Rx * std::pow(eta_ / (Ep_ * G.Rx), film_speed_exponent) *
                          std::pow(alpha_ * Ep_, 0.53) * std::pow(Ep_ * G.Rx * G.Rx, film_load_exponent) *
                          (1.0 - 0.61 * std::exp(-0.73 * G.ellipticity));
+    // The film parameter takes the minimum film; Hamrock-Dowson's minimum and central films have nearly the same
+    // exponents (U^0.68 G^0.49 W^-0.073 against U^0.67 G^0.53 W^-0.067), so their ratio is taken once per groove,
+    // at the nominal rolling speed and 1 kN (within 2.3 % over a tenfold speed and 1.4 % over a tenfold load).
+    // The integrated forces and the recorded states then use the same Lambda.
+    FilmInputs fi;
+    fi.entrainment_speed_m_per_s = nominal_entrainment > 0.0 ? nominal_entrainment : 1.0;
+    fi.viscosity_Pa_s = eta_;
+    fi.pressure_viscosity_per_Pa = alpha_;
+    fi.reduced_modulus_Pa = Ep_;
+    fi.Rx_m = G.Rx;
+    fi.load_N = 1000.0;
+    fi.ellipticity = G.ellipticity;
+    const FilmResult nominal = point_contact_film(fi, FilmOptions{});
+    G.minimum_to_central_film = nominal.minimum_m / nominal.central_m;
     return G;
   };
   if (g.type == BearingType::deep_groove_ball) {
@@ -239,7 +255,9 @@ void BallDynamicsModel::raceway(const Groove& G, const double* c, const double* 
     st.film_min_m = point_contact_film(fi, FilmOptions{}).minimum_m;
   }
   const double rq = G.inner ? g_.inner_raceway_roughness_m : g_.outer_raceway_roughness_m;
-  st.lambda = film_parameter(st.film_min_m, g_.element_roughness_m, rq);
+  // Lambda from the central film by the groove's minimum-to-central ratio in the integration and the recorded states
+  // alike (st.film_min_m, Hamrock-Dowson's minimum at this state, is reported only).
+  st.lambda = film_parameter(G.minimum_to_central_film * h, g_.element_roughness_m, rq);
   if (!o_.traction || o_.conservative) return;
   TractionState ts;
   ts.entrainment_speed_m_s = u_e;
@@ -680,11 +698,11 @@ double BallDynamicsModel::energy(double t, const double* y) {
   return E;
 }
 
-void BallDynamicsModel::snapshot(double t, const double* y, BallDynamicsSnapshot& out) {
+void BallDynamicsModel::snapshot(double t, const double* y, BallDynamicsSnapshot& out, double* ydot) {
   out = BallDynamicsSnapshot{};
   out.balls.assign(layout_.balls, BallDynamicsSnapshot::Ball{});
   record_ = &out;
-  const bool ok = rhs(t, y, scratch_.data());
+  const bool ok = rhs(t, y, ydot != nullptr ? ydot : scratch_.data());
   record_ = nullptr;
   if (!ok)
     throw SolverError("dynamics: the state at t = " + std::to_string(t) + " s is outside the model: " + describe(y));

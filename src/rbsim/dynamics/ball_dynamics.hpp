@@ -91,7 +91,8 @@ public:
   [[nodiscard]] std::vector<double> absolute_tolerances() const;
   /// Kinetic + elastic energy (J) for the conservative verification.
   [[nodiscard]] double energy(double t, const double* y);
-  void snapshot(double t, const double* y, BallDynamicsSnapshot& out);
+  /// The recorded quantities of state y; `ydot` (if given) receives the right-hand side evaluated with them.
+  void snapshot(double t, const double* y, BallDynamicsSnapshot& out, double* ydot = nullptr);
   [[nodiscard]] std::string describe(const double* y) const;
   [[nodiscard]] double epicyclic_cage_speed_rad_s() const;
 
@@ -101,7 +102,8 @@ private:
     double K = 0.0;                                  ///< Hertz Q = K delta^1.5 at the nominal angle
     double Rx = 0.0, Ry = 0.0, ellipticity = 1.0, elliptic_second = 1.0, semi_major_per_cbrtQ = 0.0,
            semi_minor_per_cbrtQ = 0.0;
-    double film_coefficient = 0.0; ///< h_c = C u^0.67 Q^-0.067 (P1 eq. 3), C without the speed
+    double film_coefficient = 0.0;        ///< h_c = C u^0.67 Q^-0.067 (P1 eq. 3), C without the speed
+    double minimum_to_central_film = 1.0; ///< Hamrock-Dowson h_min / h_c at the nominal speed and 1 kN (for Lambda)
     bool inner = false;
   };
   struct RacewayForce {
