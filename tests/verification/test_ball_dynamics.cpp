@@ -90,6 +90,25 @@ TEST(BallDynamics, RecordedStatesCarryTheIntegratedForces) {
   for (std::size_t k = 0; k < y.size(); ++k) EXPECT_EQ(recorded[k], f[k]) << k;
 }
 
+// In mixed lubrication the run says at once that it may be slow (docs/theory/ball_dynamics.md, "Known limitation:
+// low speed"): at 1000 rpm under 1 kN axial the film parameter starts at ~1.8 (the run itself is short); at the
+// example's 16 000 rpm it starts above 9 and nothing is said.
+TEST(BallDynamics, MixedLubricationAtTheStartIsSaid) {
+  for (double rpm : {1000.0, 16000.0}) {
+    Case c = p1_case();
+    c.operating.inner_speed_rad_s = rpm * 2.0 * 3.14159265358979323846 / 60.0;
+    c.operating.axial_load_N = 1000.0;
+    c.operating.radial_load_N = 0.0;
+    c.dynamics.settle = false;
+    c.dynamics.revolutions = 0.1;
+    c.dynamics.average_revolutions = 0.05;
+    const BallDynamicsRun r = run_ball_dynamics(c);
+    bool said = false;
+    for (const std::string& w : r.warnings) said = said || w.find("mixed lubrication") != std::string::npos;
+    EXPECT_EQ(said, rpm < 2000.0) << rpm;
+  }
+}
+
 // Under a pure axial load at moderate speed (4000 rpm: centrifugal forces 6 % of those at 16 000 rpm) every ball
 // carries the same load at the same angles: the cage turns at the quasi-static (race-control) orbital speed, within
 // 1 % of the epicyclic speed at the nominal angle, and the mean contact forces are the quasi-static ones (the

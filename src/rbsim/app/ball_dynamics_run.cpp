@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "rbsim/app/dynamics_window.hpp"
 #include "rbsim/core/constants.hpp"
@@ -126,6 +131,17 @@ BallDynamicsSample window_average(const std::vector<BallDynamicsSample>& samples
 
 double total_heat_W(const BallDynamicsSample& a) { return a.heat.total_W; }
 
+/// The smallest film parameter of the loaded contacts of state y.
+double smallest_film_parameter(BallDynamicsModel& model, const std::vector<double>& y) {
+  BallDynamicsSnapshot s;
+  model.snapshot(0.0, y.data(), s);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const BallDynamicsSnapshot::Ball& b : s.balls)
+    for (const BallDynamicsSnapshot::ContactState* k : {&b.inner[0], &b.inner[1], &b.outer})
+      if (k->loaded && k->load_N > 1.0) smallest = std::min(smallest, k->lambda);
+  return smallest;
+}
+
 } // namespace
 
 BallDynamicsRun run_ball_dynamics(const Case& c) {
@@ -138,6 +154,18 @@ BallDynamicsRun run_ball_dynamics(const Case& c) {
   o.oil_volume_fraction = c.losses.oil_volume_fraction;
   BallDynamicsModel model(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
   std::vector<double> y = model.initial_state(q);
+  // In mixed lubrication the balls' tangential dynamics turn stick-slip and the steps collapse (docs/theory/
+  // ball_dynamics.md, "Known limitation: low speed"; P1's bearing: Lambda 1.4-1.7 at 1000 rpm took up to 2.7e6 steps
+  // per revolution, Lambda ~1 at 500 rpm stalled). Said up front in the result and in a failure's message.
+  const double lambda_start = smallest_film_parameter(model, y);
+  std::string slow_hint;
+  if (lambda_start < 2.0) {
+    std::ostringstream os;
+    os << "the film parameter at the start is " << std::setprecision(3) << lambda_start
+       << " (mixed lubrication): the ball dynamics there can need 1e5-1e6 steps per revolution or stall (low speed "
+          "or thin oil; docs/theory/ball_dynamics.md)";
+    slow_hint = os.str();
+  }
   StiffIntegrator integ = make_dynamics_integrator(model, dc);
   integ.reset(0.0, y.data());
   BallDynamicsRun run;
@@ -148,12 +176,18 @@ BallDynamicsRun run_ball_dynamics(const Case& c) {
   DynamicsWindow<BallDynamicsSample> w = sample_dynamics_window<BallDynamicsSample>(
       dc, 2.0 * constants::pi / omega,
       [&](double t) {
-        integ.advance_to(t, y.data());
+        try {
+          integ.advance_to(t, y.data());
+        } catch (const SolverError& e) {
+          if (slow_hint.empty()) throw;
+          throw SolverError(std::string(e.what()) + "; " + slow_hint);
+        }
         model.snapshot(t, y.data(), snap);
         return sample_state(c, q, y.data(), snap, t);
       },
       window_average, total_heat_W, [](const BallDynamicsSample& a) { return a.cage_speed_rad_s; });
   store_dynamics_window(run, std::move(w), window_average);
+  if (!slow_hint.empty()) run.warnings.push_back("dynamics: " + slow_hint);
   warn_if_window_mean_unresolved(
       run, [](const BallDynamicsSample& s) { return s.drive_torque_Nm; }, "drive torque (N m)");
   run.stats = integ.stats();
