@@ -109,6 +109,52 @@ TEST(BallDynamics, MixedLubricationAtTheStartIsSaid) {
   }
 }
 
+// The energy ledger over the samples of a run: the drive's work equals the change of mechanical energy plus the
+// recorded dissipation (raceway sliding, spin, normal damping, drag). Pure Hertz contacts (the film-series law has
+// no potential: its film depends on the entrainment speed), no cage, the inner ring held and driven at speed, so
+// that every exchange is recorded. Until 2026-12-17 the inner ring did not receive the balls' spin couples, and the
+// drive's work missed their share.
+TEST(BallDynamics, EnergyLedgerClosesOnTheSamples) {
+  const Case c = p1_case();
+  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  BallDynamicsOptions o = c.dynamics.ball;
+  o.oil_volume_fraction = c.losses.oil_volume_fraction;
+  o.film_compliance = false;
+  o.cage = false;
+  o.inner_ring_free = false;
+  BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
+  std::vector<double> y = m.initial_state(q);
+  // Held at the equilibrium's displacement without tilt: the ring turns about the x axis only, so the drive's power
+  // is its torque times the speed.
+  y[0] = q.axial_displacement_m;
+  y[1] = q.radial_displacement_y_m;
+  y[2] = q.radial_displacement_z_m;
+  StiffIntegrator integ = make_dynamics_integrator(m, c.dynamics);
+  integ.reset(0.0, y.data());
+  const double E0 = m.energy(0.0, y.data()), omega = c.operating.inner_speed_rad_s;
+  double drive_work = 0.0, dissipated = 0.0, spin_work = 0.0, last_drive = 0.0, last_loss = 0.0, last_spin = 0.0;
+  const int samples = 1000;
+  const double dt = 5e-4 / samples;
+  for (int k = 0; k <= samples; ++k) {
+    if (k > 0) integ.advance_to(dt * k, y.data());
+    BallDynamicsSnapshot s;
+    m.snapshot(dt * k, y.data(), s);
+    const double drive = s.drive_torque_Nm * omega;
+    const double loss = s.raceway_sliding_power_W + s.spin_power_W + s.raceway_damping_power_W + s.drag_power_W;
+    if (k > 0) {
+      drive_work += 0.5 * (last_drive + drive) * dt;
+      dissipated += 0.5 * (last_loss + loss) * dt;
+      spin_work += 0.5 * (last_spin + s.spin_power_W) * dt;
+    }
+    last_drive = drive, last_loss = loss, last_spin = s.spin_power_W;
+  }
+  const double energy_change = m.energy(5e-4, y.data()) - E0;
+  const double imbalance = drive_work - energy_change - dissipated;
+  EXPECT_LT(std::abs(imbalance), 1e-3 * std::abs(drive_work))
+      << "drive " << drive_work << " J, dE " << energy_change << " J, dissipated " << dissipated << " J, spin "
+      << spin_work << " J";
+}
+
 // Under a pure axial load at moderate speed (4000 rpm: centrifugal forces 6 % of those at 16 000 rpm) every ball
 // carries the same load at the same angles: the cage turns at the quasi-static (race-control) orbital speed, within
 // 1 % of the epicyclic speed at the nominal angle, and the mean contact forces are the quasi-static ones (the

@@ -224,7 +224,10 @@ void BallDynamicsModel::raceway(const Groove& G, const double* c, const double* 
   const double xdot = dot(vrel, N);
   const double damping = o_.conservative ? 0.0 : o_.damping_time_s * k * ramp(x, o_.damping_depth_m);
   const double Q = std::max(0.0, Qe + damping * xdot);
-  if (o_.conservative && x > 0.0) out.elastic_energy = G.K * std::pow(x, 2.5) / 2.5;
+  // Pure Hertz has a potential (the film-series law does not: its film depends on the entrainment speed).
+  if ((o_.conservative || !o_.film_compliance) && x > 0.0) out.elastic_energy = G.K * std::pow(x, 2.5) / 2.5;
+  // What the normal force takes beyond the elastic one (damping, and the clipping at zero while separating).
+  out.power_damping = (Q - Qe) * xdot;
   if (!(Q > 1e-9)) return;
   const double cbrtQ = std::cbrt(Q);
   const double a = G.semi_major_per_cbrtQ * cbrtQ, b = G.semi_minor_per_cbrtQ * cbrtQ;
@@ -290,7 +293,10 @@ void BallDynamicsModel::raceway(const Groove& G, const double* c, const double* 
     ts.sliding_speed_m_s = 0.5 * a * std::abs(spin);
     const double Ms = 0.375 * a * G.elliptic_second * elastic_limited_traction_N(*traction_, ts, Q, ke);
     const double sgn = spin > 0.0 ? 1.0 : -1.0;
-    for (int i = 0; i < 3; ++i) out.moment[i] -= sgn * Ms * N[i];
+    for (int i = 0; i < 3; ++i) {
+      out.moment[i] -= sgn * Ms * N[i];
+      out.couple[i] -= sgn * Ms * N[i];
+    }
     out.power_spin = Ms * std::abs(spin);
   }
 }
@@ -314,14 +320,17 @@ void BallDynamicsModel::ball_terms(int j, double t, const double* y, BallTerms& 
     for (int i = 0; i < 3; ++i) out.force[i] += rf.force[i], out.moment[i] += rf.moment[i];
     if (on_ring) {
       // Reaction on the ring at the contact point; its torque about the axis is what the drive balances.
+      // The spin couple acts on the ring as on the ball, reversed (until 2026-12-17 the ring did not receive it: the
+      // drive torque missed the couples' axial parts, and the energy ledger did not close).
       const double Fr[3] = {-rf.force[0], -rf.force[1], -rf.force[2]};
       const Vec3 Mr = cross(rf.point, Fr);
-      for (int i = 0; i < 3; ++i) out.ring_force[i] += Fr[i], out.ring_moment[i] += Mr[i];
+      for (int i = 0; i < 3; ++i) out.ring_force[i] += Fr[i], out.ring_moment[i] += Mr[i] - rf.couple[i];
     }
     out.elastic_energy += rf.elastic_energy;
     if (record_ != nullptr) {
       record_->raceway_sliding_power_W += rf.power_sliding;
       record_->spin_power_W += rf.power_spin;
+      record_->raceway_damping_power_W += rf.power_damping;
     }
   };
   raceway(outer_, c, v, w, fixed, rf);

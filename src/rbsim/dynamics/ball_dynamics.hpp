@@ -68,6 +68,8 @@ struct BallDynamicsSnapshot {
   double cage_centre_y_m = 0.0, cage_centre_z_m = 0.0, cage_land_force_N = 0.0;
   double raceway_sliding_power_W = 0.0; ///< sum |F_t . v_s| at the contact centres
   double spin_power_W = 0.0;            ///< sum |M_s omega_s|
+  double raceway_damping_power_W =
+      0.0; ///< sum (Q - Q_elastic) dx/dt: the normal damping (and clipping) at the raceways
   double pocket_power_W = 0.0, land_power_W = 0.0, drag_power_W = 0.0;
   double drive_torque_Nm = 0.0; ///< about the axis, supplied to keep the inner ring at speed
 };
@@ -108,9 +110,10 @@ private:
   };
   struct RacewayForce {
     double force[3] = {0, 0, 0}, moment[3] = {0, 0, 0}; ///< on the ball, moment about its centre
-    double point[3] = {0, 0, 0};                        ///< contact point from the ring centre
+    double couple[3] = {0, 0, 0}; ///< the pure couple in `moment` (spin), which the ring receives reversed
+    double point[3] = {0, 0, 0};  ///< contact point from the ring centre
     BallDynamicsSnapshot::ContactState state;
-    double power_sliding = 0.0, power_spin = 0.0, elastic_energy = 0.0;
+    double power_sliding = 0.0, power_spin = 0.0, power_damping = 0.0, elastic_energy = 0.0;
   };
   /// A ring's pose and motion: centre, velocity, small tilt vector, angular velocity, tilting rate.
   struct RingMotion {
