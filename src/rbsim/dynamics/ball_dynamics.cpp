@@ -530,6 +530,7 @@ namespace rbsim {
 double BallDynamicsModel::common_orbital_speed_rad_s(const QuasiStaticResult& q) const {
   // The inner ring drives the ball set through its loaded contacts: their speeds weighted by the inner loads; the
   // plain mean when no ball touches the inner ring.
+  if (q.elements.empty()) return epicyclic_cage_speed_rad_s();
   double weighted = 0.0, weight = 0.0, mean = 0.0;
   for (const ElementReport& e : q.elements) {
     const double load = e.inner.load_N + e.inner_second.load_N;
@@ -537,7 +538,6 @@ double BallDynamicsModel::common_orbital_speed_rad_s(const QuasiStaticResult& q)
     weight += load;
     mean += e.orbital_speed_rad_s / static_cast<double>(q.elements.size());
   }
-  if (q.elements.empty()) return epicyclic_cage_speed_rad_s();
   return weight > 0.0 ? weighted / weight : mean;
 }
 

@@ -68,8 +68,7 @@ struct BallDynamicsSnapshot {
   double cage_centre_y_m = 0.0, cage_centre_z_m = 0.0, cage_land_force_N = 0.0;
   double raceway_sliding_power_W = 0.0; ///< sum |F_t . v_s| at the contact centres
   double spin_power_W = 0.0;            ///< sum |M_s omega_s|
-  double raceway_damping_power_W =
-      0.0; ///< sum (Q - Q_elastic) dx/dt: the normal damping (and clipping) at the raceways
+  double raceway_damping_power_W = 0.0; ///< sum (Q - Q_elastic) dx/dt: normal damping and clipping
   double pocket_power_W = 0.0, land_power_W = 0.0, drag_power_W = 0.0;
   double drive_torque_Nm = 0.0; ///< about the axis, supplied to keep the inner ring at speed
 };
@@ -91,7 +90,7 @@ public:
   bool jacobian(double t, const double* y, const double* f, double* J, double* w1, double* w2);
   [[nodiscard]] SparsityPattern jacobian_pattern() const;
   [[nodiscard]] std::vector<double> absolute_tolerances() const;
-  /// Kinetic + elastic energy (J) for the conservative verification.
+  /// Kinetic + elastic energy (J): the elastic part with pure Hertz contacts only (conservative verification, ledger).
   [[nodiscard]] double energy(double t, const double* y);
   /// The recorded quantities of state y; `ydot` (if given) receives the right-hand side evaluated with them.
   void snapshot(double t, const double* y, BallDynamicsSnapshot& out, double* ydot = nullptr);

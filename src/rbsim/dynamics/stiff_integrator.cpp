@@ -23,12 +23,12 @@ void check(int flag, const char* what) {
     throw SolverError(os.str());
   }
 }
-/// KLU's refactorisation keeps the pivot order of the matrix first factored. When an entry it pivots on is exactly
-/// zero in a later Newton matrix (a pocket or land coupling of the pattern with the contact open), the
-/// refactorisation fails and SUNDIALS reports a recoverable failure without refactoring: CVODE cuts the step, the
-/// Newton matrix tends to I with the old pivots off its diagonal, and every smaller step fails too (P1 condition 5:
-/// "corrector convergence test failed repeatedly" at h = 1.5e-66 s). On a failed set-up the factorisation is
-/// therefore redone from scratch (ordering and pivots of the matrix at hand) before the failure is passed on.
+/// SUNDIALS' KLU set-up refactors with the pivot order of its last full factorisation and, when the refactorisation
+/// fails, returns a recoverable failure without factoring from scratch. Observed on the P1 dynamics (condition 5,
+/// restarts off): every step attempt failed right after a finite Jacobian, down to h = 1.5e-66 s, and factoring afresh
+/// on a failed set-up removed it (likely a retained pivot exactly zero in the later matrix: a pocket or land coupling
+/// of the pattern while the contact is open). Defensive today: no test reaches this path
+/// (docs/theory/ball_dynamics.md).
 int klu_setup_with_fresh_pivots(SUNLinearSolver S, SUNMatrix A) {
   const int flag = SUNLinSolSetup_KLU(S, A);
   if (flag == SUNLS_SUCCESS) return flag;
@@ -108,8 +108,9 @@ StiffIntegrator::StiffIntegrator(int n, Rhs rhs, const StiffIntegratorOptions& o
   // failed, not the last one that passed); CVODE's printing to stderr is switched off.
   check(CVodeSetErrHandlerFn(
             mem_.get(),
-            [](int, const char*, const char*, char* message, void* self) {
-              static_cast<StiffIntegrator*>(self)->last_message_ = message != nullptr ? message : "";
+            [](int code, const char*, const char*, char* message, void* self) {
+              // Warnings (code > 0, e.g. "t + h = t") are not the failure's cause: only errors are kept.
+              if (code < 0) static_cast<StiffIntegrator*>(self)->last_message_ = message != nullptr ? message : "";
             },
             this),
         "CVodeSetErrHandlerFn");
