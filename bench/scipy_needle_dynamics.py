@@ -90,32 +90,15 @@ class NeedleModel:
         pm = ld / (2.0 * b * L)
         u = np.maximum(entr, 1e-3)
         ke = p["fluid_shear_modulus"] * 2.0 * b * L * b / (h * u)
-        # Viscous slip vv on [0, vs]: mu(vv) Q = ke (vs - vv), Illinois false position on all contacts at once.
-        def res(x):
-            return self.eyring_mu(x, pm, h) * ld - ke * (vs - x)
-        lo, hi = np.zeros_like(vs), vs.copy()
-        flo, fhi = -ke * vs, res(vs)
-        side = np.zeros_like(vs)
-        x = hi.copy()
-        tol = 1e-12 * ke * np.abs(vs)
-        done = np.zeros(vs.shape, dtype=bool)
-        for _ in range(100):
-            xn = (lo * fhi - hi * flo) / (fhi - flo)
-            x = np.where(done, x, xn)
-            fx = res(x)
-            done = done | (np.abs(fx) <= tol)
-            same = (fx < 0.0) == (flo < 0.0)
-            upd_lo = same & ~done
-            upd_hi = ~same & ~done
-            fhi = np.where(upd_lo & (side == -1), 0.5 * fhi, fhi)
-            flo = np.where(upd_hi & (side == 1), 0.5 * flo, flo)
-            lo, flo = np.where(upd_lo, x, lo), np.where(upd_lo, fx, flo)
-            hi, fhi = np.where(upd_hi, x, hi), np.where(upd_hi, fx, fhi)
-            side = np.where(upd_lo, -1, np.where(upd_hi, 1, side))
-            if np.all(done):
-                break
+        # Elastic build-up over the transit (traction/elastic_limit): F = ke vs while ke |vs| <= F_L / 2, else
+        # F_L (1 - F_L / (4 ke vs)), with F_L = mu(vs) Q the law alone.
+        limit = self.eyring_mu(vs, pm, h) * ld
+        elastic = ke * vs
+        ratio = np.divide(elastic, limit, out=np.zeros_like(vs), where=np.abs(limit) > 0.0)
+        safe = np.where(ratio > 0.5, ratio, 1.0)
+        force = np.where(ratio > 0.5, limit * (1.0 - 0.25 / safe), np.where(ratio > 0.0, elastic, 0.0))
         t = np.zeros(on.sum())
-        t[act] = ke * (vs - x)
+        t[act] = force
         trac[on] = t
         return load, trac, moment, emoment, centre
 

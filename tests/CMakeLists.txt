@@ -17,7 +17,7 @@ function(rbsim_gtest name)
 endfunction()
 
 rbsim_gtest(unit_tests unit/test_units.cpp unit/test_film_series_contact.cpp unit/test_adaptive_table.cpp unit/test_lubricant.cpp unit/test_case_loader.cpp unit/test_kinematics.cpp
-            unit/test_traction.cpp unit/test_correlations.cpp unit/test_result_writer.cpp
+            unit/test_traction.cpp unit/test_elastic_limit.cpp unit/test_correlations.cpp unit/test_result_writer.cpp
             unit/test_fem_plugin.cpp)
 rbsim_gtest(verification_tests verification/test_hertz.cpp verification/test_film.cpp
             verification/test_equilibrium.cpp verification/test_arrangements.cpp verification/test_losses.cpp

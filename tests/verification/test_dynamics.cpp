@@ -245,37 +245,44 @@ TEST(NeedleDynamics, RollsWithTractionAtTheEpicyclicSpeed) {
   EXPECT_LT(hmin, 1e-6);
 }
 
-// The energy ledger integrated over the samples of a run: drive work + load work - change of mechanical energy is
-// the dissipation, which must be small against the energies exchanged. It holds on step states (the integrator lands
-// on every output, stop_at_outputs); on interpolated states the sampled traction was so far off that the same sums
-// gave -2.7 mJ of drive work against 0.08 mJ of energy change (docs/theory/dynamics.md, "What the window resolves").
-TEST(NeedleDynamics, IntegratedEnergyLedgerClosesOnTheSamples) {
+// The energy ledger integrated along a run: drive work + load work - change of mechanical energy is the dissipation,
+// at least the friction work, and small against the energies exchanged (the contacts' damping is the rest). The
+// drive and friction works are integrated with the state (two extra states whose rates are the snapshot's powers,
+// under the integrator's error control), not summed over samples: the drive torque swings by ~0.1 N m within
+// microseconds, and trapezoids over 2000 step-state samples moved the drive work between 2.8 and 33 uJ as the sample
+// count changed (2026-12-17, after the elastic limit's change: the run takes fewer, longer steps). On interpolated
+// states even the sampled friction was 10^3-10^4 too high (docs/theory/dynamics.md, "What the window resolves").
+TEST(NeedleDynamics, IntegratedEnergyLedgerCloses) {
   DampedTractionRun run;
-  ASSERT_TRUE(run.integrator_options().stop_at_outputs);
   NeedleDynamicsModel& m = run.m;
-  std::vector<double>& y = run.y;
-  StiffIntegrator& integ = run.integ;
   const NeedleDynamicsParameters par = m.parameters();
+  const int n = m.layout().size();
+  std::vector<double> y = run.y;
+  y.resize(n + 2, 0.0); // + drive work, friction work
+  StiffIntegratorOptions io = run.integrator_options();
+  io.absolute_tolerance.resize(n + 2, 1e-9); // 1 nJ
+  NeedleDynamicsSnapshot s;
+  StiffIntegrator integ{n + 2,
+                        [&](double t, const double* state, double* rate) {
+                          if (!m.rhs(t, state, rate)) return false;
+                          m.snapshot(state, s);
+                          rate[n] = s.drive_torque_Nm * par.ring_speed_rad_s;
+                          rate[n + 1] = s.raceway_sliding_power_W + s.needle_needle_power_W;
+                          return true;
+                        },
+                        io};
+  integ.reset(0.0, y.data());
   const double E0 = m.energy(y.data()), x0 = y[0], y0 = y[1];
-  double drive_work = 0.0, friction_work = 0.0, last_drive = 0.0, last_friction = 0.0;
-  const int samples = 2000;
-  const double dt = 5e-4 / samples;
-  for (int k = 0; k <= samples; ++k) {
-    if (k > 0) integ.advance_to(dt * k, y.data());
-    NeedleDynamicsSnapshot s;
-    m.snapshot(y.data(), s);
-    const double drive = s.drive_torque_Nm * par.ring_speed_rad_s;
-    const double friction = s.raceway_sliding_power_W + s.needle_needle_power_W;
-    if (k > 0) drive_work += 0.5 * (last_drive + drive) * dt, friction_work += 0.5 * (last_friction + friction) * dt;
-    last_drive = drive, last_friction = friction;
-  }
+  integ.advance_to(5e-4, y.data());
+  const double drive_work = y[n], friction_work = y[n + 1];
   const double load_work = par.load_x_N * (y[0] - x0) + par.load_y_N * (y[1] - y0);
   const double energy_change = m.energy(y.data()) - E0;
   const double dissipated = drive_work + load_work - energy_change;
-  // Measured 2026-12-17: drive 5.8 uJ, load -96.8 uJ, dE -89.5 uJ, dissipated -1.5 uJ (1.5 % of the load's work, the
-  // run's rtol being 1e-3), friction 0.26 uJ.
+  // Measured 2026-12-17: drive 8.9 uJ, load -97.0 uJ, dE -89.8 uJ, dissipated 1.6 uJ (1.7 % of the load's work, the
+  // run's rtol being 1e-3), friction 0.53 uJ; 492 steps.
   EXPECT_LT(std::abs(dissipated), 0.03 * std::abs(load_work))
       << "drive " << drive_work << " J, load " << load_work << " J, dE " << energy_change << " J";
+  EXPECT_GE(dissipated, friction_work - 1e-3 * std::abs(load_work)) << "friction " << friction_work << " J";
   EXPECT_LT(friction_work, 0.03 * std::abs(load_work)) << "friction " << friction_work << " J";
 }
 

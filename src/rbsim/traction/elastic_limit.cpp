@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rbsim/core/bracketed_root.hpp"
-
 namespace rbsim {
 
 double film_shear_stiffness(double G, double area, double semi_axis, double film, double entrainment) {
@@ -12,20 +10,20 @@ double film_shear_stiffness(double G, double area, double semi_axis, double film
   return G * area * semi_axis / (film * std::max(entrainment, 1e-3));
 }
 
-double elastic_limited_traction_N(const TractionModel& law, TractionState s, double load, double ke) {
+double elastic_limited_traction_N(const TractionModel& law, const TractionState& s, double load, double ke) {
   const double vs = s.sliding_speed_m_s;
-  if (!(ke > 0.0)) return law.coefficient(s) * load;
+  const double law_force = law.coefficient(s) * load; // mu(v_s) Q, odd in v_s
+  if (!(ke > 0.0)) return law_force;
   if (vs == 0.0 || !(load > 0.0)) return 0.0;
-  law.prepare(s); // the root varies the sliding speed only
-  // The viscous slip v_v solves mu(v_v) Q = k_e (v_s - v_v) on [0, v_s]: the residual is -k_e v_s at 0 and
-  // mu(v_s) Q at v_s (mu(0) = 0), so the bracket holds; Illinois false position to 1e-12 of k_e |v_s|.
-  const auto residual = [&](double vv) {
-    s.sliding_speed_m_s = vv;
-    return law.coefficient(s) * load - ke * (vs - vv);
-  };
-  const double vv = numerics::illinois_root(residual, 0.0, vs, -ke * vs, residual(vs), 1e-14 * (1.0 + std::abs(vs)),
-                                            1e-12 * ke * std::abs(vs));
-  return ke * (vs - vv);
+  // Stress at a distance x from the inlet: G (v_s / u) x / h until it reaches F_L / A. With the mean distance a
+  // (the semi-axis of k_e's transit time) the elastic stress reaches F_L at x* = a F_L / (k_e v_s); averaged over
+  // the length 2a: F = k_e v_s for x* >= 2a, F = F_L (1 - x* / (4a)) otherwise.
+  const double elastic = ke * vs;
+  const double limit = law_force;
+  if (!(std::abs(limit) > 0.0)) return 0.0;
+  const double ratio = elastic / limit; // > 0: mu is odd, so both carry the sign of v_s
+  if (!(ratio > 0.5)) return ratio > 0.0 ? elastic : 0.0;
+  return limit * (1.0 - 0.25 / ratio);
 }
 
 } // namespace rbsim
