@@ -2,12 +2,16 @@
 // quasi-static equilibrium, rolling at low speed, energy conservation, the coloured Jacobian and its pattern.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "../test_support.hpp"
 #include "rbsim/app/ball_dynamics_run.hpp"
 #include "rbsim/app/dynamics_window.hpp"
 #include "rbsim/dynamics/ball_dynamics.hpp"
+#include "rbsim/mechanics/quasi_static.hpp"
 
 using namespace rbsim;
 
@@ -153,6 +157,111 @@ TEST(BallDynamics, EnergyLedgerClosesOnTheSamples) {
   EXPECT_LT(std::abs(imbalance), 1e-3 * std::abs(drive_work))
       << "drive " << drive_work << " J, dE " << energy_change << " J, dissipated " << dissipated << " J, spin "
       << spin_work << " J";
+}
+
+namespace {
+struct CageLedger {
+  double drive = 0.0, dissipated = 0.0, energy_change = 0.0, pocket = 0.0, land = 0.0, cage_damping = 0.0;
+  double largest_pocket_N = 0.0, largest_land_N = 0.0;
+};
+
+/// The energy ledger with the cage, its works integrated along the run: the drive's work and every recorded
+/// dissipation are two extra states of the ODE whose rates are the snapshot's powers (under the integrator's error
+/// control; sums over samples resolve neither the impacts nor the traction's microsecond swings). Pure Hertz
+/// raceways, the inner ring held at the equilibrium's displacement and driven; the cage starts 2 um into its land
+/// moving outwards at 0.05 m/s, so that land contact, its damping and friction are in the ledger from the start, and
+/// turning 1 % faster than the balls orbit, so that they meet their pocket walls.
+CageLedger cage_ledger(Case c, double duration_s, bool free_ring = false) {
+  const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+  BallDynamicsOptions o = c.dynamics.ball;
+  o.oil_volume_fraction = c.losses.oil_volume_fraction;
+  o.film_compliance = false;
+  o.inner_ring_free = free_ring;
+  BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
+  const int n = m.layout().size(), cs = m.layout().cage_start();
+  std::vector<double> y = m.initial_state(q);
+  y[0] = q.axial_displacement_m;
+  y[1] = q.radial_displacement_y_m;
+  y[2] = q.radial_displacement_z_m;
+  double applied[5];
+  applied_load_vector(c.operating, applied);
+  const bool inner_land = c.bearing.cage.guidance == CageGuidance::inner_ring;
+  y[cs + 1] = (inner_land ? y[1] : 0.0) + 0.5 * c.bearing.cage.land_clearance_m + 2e-6;
+  y[cs + 4] = 0.05;
+  y[cs + 9] *= 1.01;    // the cage 1 % ahead of the balls: its pocket walls reach them after ~0.5 ms
+  y.resize(n + 3, 0.0); // + drive work, dissipated work, the applied loads' work on a free ring
+  StiffIntegratorOptions io;
+  io.relative_tolerance = c.dynamics.relative_tolerance;
+  io.absolute_tolerance = m.absolute_tolerances();
+  io.absolute_tolerance.resize(n + 3, 1e-9); // 1 nJ
+  io.max_order = c.dynamics.max_order;
+  const double omega = c.operating.inner_speed_rad_s;
+  CageLedger L;
+  BallDynamicsSnapshot s;
+  StiffIntegrator integ{n + 3,
+                        [&](double t, const double* state, double* rate) {
+                          try {
+                            m.snapshot(t, state, s, rate);
+                          } catch (const SolverError&) { return false; }
+                          rate[n] = s.drive_torque_Nm * omega;
+                          rate[n + 1] = s.raceway_sliding_power_W + s.spin_power_W + s.raceway_damping_power_W +
+                                        s.drag_power_W + s.pocket_power_W + s.land_power_W + s.cage_damping_power_W;
+                          // Forces on the translation rates, moments (y, z) on the tilt rates.
+                          rate[n + 2] = applied[0] * state[3] + applied[1] * state[4] + applied[2] * state[5] +
+                                        applied[3] * state[8] + applied[4] * state[9];
+                          return true;
+                        },
+                        io};
+  integ.reset(0.0, y.data());
+  const double E0 = m.energy(0.0, y.data());
+  const int outputs = 200;
+  for (int k = 1; k <= outputs; ++k) {
+    integ.advance_to(duration_s * k / outputs, y.data());
+    m.snapshot(duration_s * k / outputs, y.data(), s);
+    for (const BallDynamicsSnapshot::Ball& b : s.balls)
+      L.largest_pocket_N = std::max(L.largest_pocket_N, b.pocket_force_N);
+    L.largest_land_N = std::max(L.largest_land_N, s.cage_land_force_N);
+    L.pocket += s.pocket_power_W / outputs, L.land += s.land_power_W / outputs;
+    L.cage_damping += std::abs(s.cage_damping_power_W) / outputs;
+  }
+  L.drive = y[n] + y[n + 2]; // the drive's and the loads' work
+  L.dissipated = y[n + 1];
+  L.energy_change = m.energy(duration_s, y.data()) - E0;
+  return L;
+}
+} // namespace
+
+// The ledger with the cage closes: drive work = change of mechanical energy (balls, cage, pocket and land
+// contacts) + the recorded dissipation (raceway sliding, spin and damping, drag, pocket friction, land friction and
+// drag, pocket and land damping). Outer-ring guided (P1) and inner-ring guided; the latter's land friction and drag
+// act on the inner ring, whose drive supplies them (until 2026-12-17 the drive torque missed them, the land's
+// position ignored the ring's displacement, and the pockets' elastic energy was left out of the energy).
+TEST(BallDynamics, EnergyLedgerClosesWithTheCage) {
+  for (const auto& [guidance, free_ring] :
+       {std::pair{CageGuidance::outer_ring, false}, std::pair{CageGuidance::inner_ring, false},
+        std::pair{CageGuidance::inner_ring, true}}) {
+    Case c = p1_case();
+    c.bearing.cage.guidance = guidance;
+    if (guidance == CageGuidance::inner_ring) c.bearing.cage.land_diameter_m = 0.135;
+    const CageLedger L = cage_ledger(c, 1e-3, free_ring);
+    SCOPED_TRACE(guidance == CageGuidance::inner_ring ? "inner-ring guided" : "outer-ring guided");
+    SCOPED_TRACE(free_ring ? "inner ring free under its loads" : "inner ring held");
+    EXPECT_GT(L.largest_land_N, 1.0);
+    EXPECT_GT(L.largest_pocket_N, 1.0);
+    EXPECT_GT(L.land, 0.0);
+    EXPECT_GT(L.cage_damping, 0.0);
+    const double imbalance = L.drive - L.energy_change - L.dissipated;
+    // Measured 2026-12-17 (1 ms): outer-ring guided, drive -4.330 J, dE -9.587 J, dissipated 5.257 J, imbalance
+    // 7.8e-5 J (1.8e-5 of the drive), pocket forces up to 1146 N, land 680 N; inner-ring guided -1.953 / -6.955 /
+    // 5.002 J, imbalance 3.5e-4 J; the same with the inner ring free, drive and loads 2.097 J, dE -1.706 J, dissipated
+    // 3.803 J, imbalance 1.2e-4 J. Without the pockets' elastic energy: 6.2e-3 J (inner-ring guided); without the
+    // inner ring's land torques: 2.4 J; without the pocket and land damping powers: 0.028 and 0.038 J. The land's
+    // radial reaction on a free inner ring does ~5e-4 J here, below this ledger's resolution (not caught).
+    EXPECT_LT(std::abs(imbalance), 1e-3 * std::abs(L.drive))
+        << "drive " << L.drive << " J, dE " << L.energy_change << " J, dissipated " << L.dissipated
+        << " J; mean powers: pocket " << L.pocket << " W, land " << L.land << " W, |cage damping| " << L.cage_damping
+        << " W; largest pocket force " << L.largest_pocket_N << " N, land " << L.largest_land_N << " N";
+  }
 }
 
 // Under a pure axial load at moderate speed (4000 rpm: centrifugal forces 6 % of those at 16 000 rpm) every ball

@@ -389,8 +389,9 @@ void BallDynamicsModel::pocket(int j, double t, const double* c, const double* v
     approach_v[i] = v[i] - (cg[3 + i] + wp[i]);
   }
   const double sq = std::sqrt(pen);
-  double Fn = pocket_K_ * pen * sq;
-  if (o_.conservative) out.elastic_energy += pocket_K_ * pen * pen * sq / 2.5;
+  const double elastic = pocket_K_ * pen * sq;
+  out.elastic_energy += pocket_K_ * pen * pen * sq / 2.5;
+  double Fn = elastic;
   // Damping by a ratio of the ball's critical damping on the pocket's tangent stiffness: P1's rule for the
   // raceways (c = 1e-4 s x k) would make the stiff, conforming pocket's impacts grossly overdamped.
   if (!o_.conservative)
@@ -414,6 +415,11 @@ void BallDynamicsModel::pocket(int j, double t, const double* c, const double* v
   if (record_ != nullptr) {
     record_->balls[j].pocket_force_N = Fn;
     record_->pocket_power_W += f * sl;
+    // The normal pair's power beyond the elastic one, on the contact points' approach (the ball's surface point
+    // moves with the centre along m; the cage's point at arm_cage = arm_pocket + (ea axis + e + arm_ball), the
+    // bracket's last two terms along m).
+    const Vec3 wa = cross(cage_w, axis);
+    record_->cage_damping_power_W += (Fn - elastic) * (dot(approach_v, m) - ea * dot(wa.data(), m));
   }
 }
 
@@ -451,6 +457,7 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
   double ring_force[3] = {load_[0] + sum.ring_force[0], load_[1] + sum.ring_force[1], load_[2] + sum.ring_force[2]};
   double cage_force[3] = {sum.cage_force[0], sum.cage_force[1], sum.cage_force[2]};
   double cage_moment[3] = {sum.cage_moment[0], sum.cage_moment[1], sum.cage_moment[2]};
+  double drive_torque = -sum.ring_moment[0];
   // Inner ring: translations and small tilts under the loads and the balls' reactions; driven at its speed about
   // its axis (Euler's equations of the axisymmetric ring as for the cage).
   for (int i = 0; i < 3; ++i) {
@@ -467,28 +474,39 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
   if (o_.cage) {
     // Cage on its land: contact (linear stiffness, damping, Coulomb friction) beyond the radial clearance, and
     // Petrov's hydrodynamic drag torque (the land's oil film) at all times.
-    const double e = std::hypot(cg[1], cg[2]);
-    const double land_speed = g_.cage.guidance == CageGuidance::inner_ring ? inner_speed_ : 0.0;
-    double land_force = 0.0;
+    // The land's centre: the fixed outer ring's, or the guiding inner ring's (which moves under the load).
+    const bool inner_land = g_.cage.guidance == CageGuidance::inner_ring;
+    const double ey = cg[1] - (inner_land ? ring[1] : 0.0), ez = cg[2] - (inner_land ? ring[2] : 0.0);
+    const double vy = cg[4] - (inner_land ? ring[4] : 0.0), vz = cg[5] - (inner_land ? ring[5] : 0.0);
+    const double e = std::hypot(ey, ez);
+    const double land_speed = inner_land ? inner_speed_ : 0.0;
+    double land_force = 0.0, land_reaction = 0.0;
     if (e > land_half_clearance_) {
       const double pen = e - land_half_clearance_;
-      const double ny = cg[1] / e, nz = cg[2] / e;
-      const double rate = cg[4] * ny + cg[5] * nz;
+      const double ny = ey / e, nz = ez / e;
+      const double rate = vy * ny + vz * nz;
       // F = k pen sqrt(pen / 1 um): k is the secant stiffness at 1 um, and the tangent stiffness starts from zero
       // (a linear spring's jump in stiffness at touch-down stalls the Newton iteration). Damped like the pockets
       // (a ratio of the cage's critical damping: the oil film on the land, not a dry impact).
       const double sq = std::sqrt(pen / 1e-6);
-      land_force = o_.land_stiffness_N_per_m * pen * sq;
+      const double elastic = o_.land_stiffness_N_per_m * pen * sq;
+      land_force = elastic;
       if (!o_.conservative)
         land_force += 2.0 * o_.pocket_damping_ratio * std::sqrt(1.5 * o_.land_stiffness_N_per_m * sq * m_cage_) *
                       ramp(pen, 1e-6) * rate;
       land_force = std::max(0.0, land_force);
       cage_force[1] -= land_force * ny;
       cage_force[2] -= land_force * nz;
+      if (inner_land && o_.inner_ring_free) {
+        ydot[4] += land_force * ny / m_ring_;
+        ydot[5] += land_force * nz / m_ring_;
+      }
+      if (record_ != nullptr) record_->cage_damping_power_W += (land_force - elastic) * rate;
       if (!o_.conservative) {
         const double vrel = (cage_w[0] - land_speed) * land_radius_;
         const double f = o_.land_friction * land_force * std::tanh(vrel / o_.pocket_friction_regularisation_m_s);
         cage_moment[0] -= f * land_radius_;
+        land_reaction += f * land_radius_;
         if (record_ != nullptr) record_->land_power_W += std::abs(f * vrel);
       }
     }
@@ -496,8 +514,12 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
       const double Fp = cage_land_friction_N(eta_, g_.cage.land_width_m, g_.cage.land_diameter_m, land_half_clearance_,
                                              cage_w[0], land_speed);
       cage_moment[0] -= Fp * land_radius_;
+      land_reaction += Fp * land_radius_;
       if (record_ != nullptr) record_->land_power_W += std::abs(Fp * land_radius_ * (cage_w[0] - land_speed));
     }
+    // A guiding inner ring takes the land's friction and drag reversed: its drive supplies them (the ring turns at
+    // its given speed; until 2026-12-17 the drive torque missed them).
+    if (inner_land) drive_torque -= land_reaction;
     double* d = ydot + cs;
     for (int i = 0; i < 3; ++i) {
       d[i] = cg[3 + i];
@@ -520,7 +542,7 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
       record_->cage_land_force_N = land_force;
     }
   }
-  if (record_ != nullptr) record_->drive_torque_Nm = -sum.ring_moment[0];
+  if (record_ != nullptr) record_->drive_torque_Nm = drive_torque;
 }
 
 } // namespace rbsim
@@ -698,7 +720,8 @@ double BallDynamicsModel::energy(double t, const double* y) {
     const double* c = y + layout_.cage_start();
     E += 0.5 * m_cage_ * (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]) + 0.5 * I_cage_polar_ * c[9] * c[9] +
          0.5 * I_cage_transverse_ * (c[10] * c[10] + c[11] * c[11]);
-    const double e = std::hypot(c[1], c[2]);
+    const bool inner_land = g_.cage.guidance == CageGuidance::inner_ring;
+    const double e = std::hypot(c[1] - (inner_land ? y[1] : 0.0), c[2] - (inner_land ? y[2] : 0.0));
     if (e > land_half_clearance_) {
       const double pen = e - land_half_clearance_;
       E += o_.land_stiffness_N_per_m * pen * pen * std::sqrt(pen / 1e-6) / 2.5;

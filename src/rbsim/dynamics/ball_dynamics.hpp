@@ -70,7 +70,11 @@ struct BallDynamicsSnapshot {
   double spin_power_W = 0.0;            ///< sum |M_s omega_s|
   double raceway_damping_power_W = 0.0; ///< sum (Q - Q_elastic) dx/dt: normal damping and clipping
   double pocket_power_W = 0.0, land_power_W = 0.0, drag_power_W = 0.0;
-  double drive_torque_Nm = 0.0; ///< about the axis, supplied to keep the inner ring at speed
+  /// sum (F - F_elastic) dx/dt of the pocket and land contacts: their normal damping and clipping
+  double cage_damping_power_W = 0.0;
+  /// about the axis, supplied to keep the inner ring at speed (against the balls and, on an inner-ring guided cage,
+  /// the land's friction and drag)
+  double drive_torque_Nm = 0.0;
 };
 
 class BallDynamicsModel {
