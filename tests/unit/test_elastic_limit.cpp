@@ -13,19 +13,17 @@ using namespace rbsim;
 namespace {
 /// A ball-raceway contact of P1's bearing at 500 rpm (mixed lubrication, Lambda ~ 1): 3 kN, 2 x 0.3 mm ellipse.
 TractionState low_speed_contact(double sliding) {
-  TractionState s;
-  s.sliding_speed_m_s = sliding;
-  s.entrainment_speed_m_s = 1.8;
-  s.max_pressure_Pa = 2.4e9;
-  s.mean_pressure_Pa = 1.6e9;
-  s.film_m = 0.1e-6;
-  s.lambda = 0.9;
-  s.viscosity_Pa_s = 0.01;
-  s.pressure_viscosity_per_Pa = 1.5e-8;
-  s.reduced_modulus_Pa = 2.3e11;
-  s.Rx_m = 5e-3;
-  s.load_N = 3000.0;
-  return s;
+  return TractionState{.sliding_speed_m_s = sliding,
+                       .entrainment_speed_m_s = 1.8,
+                       .max_pressure_Pa = 2.4e9,
+                       .mean_pressure_Pa = 1.6e9,
+                       .film_m = 0.1e-6,
+                       .lambda = 0.9,
+                       .viscosity_Pa_s = 0.01,
+                       .pressure_viscosity_per_Pa = 1.5e-8,
+                       .reduced_modulus_Pa = 2.3e11,
+                       .Rx_m = 5e-3,
+                       .load_N = 3000.0};
 }
 
 constexpr double load = 3000.0;
