@@ -92,8 +92,8 @@ TEST(ElasticLimit, IsBoundedOddAndMonotone) {
 
 // Through the stick-slip transition the force and its slope are continuous, for a Coulomb law over the whole range
 // and for P1's mixed law around the transition (a lumped elastic element in series with the law has a kink where
-// k_e v reaches the law's force: slope k_e below, ~0 above, at which an implicit integrator's Newton iteration fails
-// step after step). Slopes over steps of 0.1 % in v, compared with their neighbours'.
+// k_e v reaches the law's force: slope k_e below, ~0 above; this test fails for it). Slopes over steps of 0.1 % in
+// v, compared with their neighbours'.
 TEST(ElasticLimit, SlopeIsContinuousThroughTheStickSlipTransition) {
   const MixedLubricationTraction mixed(std::make_unique<EyringLimitingShearTraction>(5e6, 0.08), 0.1);
   const ConstantTraction coulomb(0.1);

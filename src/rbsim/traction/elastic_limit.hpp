@@ -5,8 +5,8 @@
 // Integrated over the transit (uniform pressure along the rolling direction) this gives a closed form: linear,
 // F = k_e v_s, while k_e |v_s| <= F_L / 2 (F_L = mu(v_s) Q, the law alone), and F_L (1 - F_L / (4 k_e |v_s|)) beyond,
 // which tends to F_L. The two branches meet with equal value and slope for any law, so the traction curve is
-// continuously differentiable through the stick-slip transition (a lumped elastic element in series with the law has
-// a kink there, at which an implicit integrator chatters), and its slope at v_s = 0 is k_e, not eta(p) / h.
+// continuously differentiable through the stick-slip transition (a lumped elastic element in series with the law,
+// the form used until 2026-12-17, has a kink there), and its slope at v_s = 0 is k_e, not eta(p) / h.
 #include "rbsim/traction/traction.hpp"
 
 namespace rbsim {

@@ -16,18 +16,10 @@ double ConstantTraction::coefficient(const TractionState& s) const { return mu_ 
 double EyringLimitingShearTraction::coefficient(const TractionState& s) const {
   if (s.sliding_speed_m_s == 0.0 || s.mean_pressure_Pa <= 0.0 || s.film_m <= 0.0) return 0.0;
   const double p = s.mean_pressure_Pa;
-  const double eta = s.viscosity_at_mean_pressure_Pa_s > 0.0
-                         ? s.viscosity_at_mean_pressure_Pa_s
-                         : roelands_viscosity(s.viscosity_Pa_s, s.pressure_viscosity_per_Pa, p);
+  const double eta = roelands_viscosity(s.viscosity_Pa_s, s.pressure_viscosity_per_Pa, p);
   const double shear_rate = std::abs(s.sliding_speed_m_s) / s.film_m;
   const double tau = std::min(tau0_ * std::asinh(eta * shear_rate / tau0_), limit_ * p);
   return sign(s.sliding_speed_m_s) * tau / p;
-}
-
-void EyringLimitingShearTraction::prepare(TractionState& s) const {
-  if (s.mean_pressure_Pa > 0.0)
-    s.viscosity_at_mean_pressure_Pa_s =
-        roelands_viscosity(s.viscosity_Pa_s, s.pressure_viscosity_per_Pa, s.mean_pressure_Pa);
 }
 
 GuptaPrintedTraction::Parameters GuptaPrintedTraction::parameters(const TractionState& s) {

@@ -21,9 +21,6 @@ struct TractionState {
   double Rx_m = 0.0;     ///< effective radius in the rolling direction
   double load_N = 0.0;   ///< contact (or slice) load
   double length_m = 0.0; ///< line contact: length carrying load_N; 0 for point contacts
-  /// eta at the mean pressure, filled by TractionModel::prepare for repeated evaluations at other sliding speeds
-  /// (0: not prepared, the model evaluates it).
-  double viscosity_at_mean_pressure_Pa_s = 0.0;
   [[nodiscard]] double slide_roll_ratio() const {
     return entrainment_speed_m_s > 0.0 ? sliding_speed_m_s / entrainment_speed_m_s : 0.0;
   }
@@ -33,9 +30,6 @@ class TractionModel {
 public:
   virtual ~TractionModel() = default;
   [[nodiscard]] virtual double coefficient(const TractionState& s) const = 0;
-  /// Fills the parts of `s` that do not depend on the sliding speed (e.g. the pressure viscosity), so that a root
-  /// over the sliding speed at one contact state does not re-evaluate them; coefficient() gives the same values.
-  virtual void prepare(TractionState& /*s*/) const {}
   [[nodiscard]] virtual std::string name() const = 0;
   /// Warnings a run with this model must carry into its results (e.g. the printed P0 coefficients).
   [[nodiscard]] virtual std::vector<std::string> warnings() const { return {}; }
@@ -59,7 +53,6 @@ public:
   EyringLimitingShearTraction(double eyring_stress_Pa, double limiting_shear_coefficient)
       : tau0_(eyring_stress_Pa), limit_(limiting_shear_coefficient) {}
   [[nodiscard]] double coefficient(const TractionState& s) const override;
-  void prepare(TractionState& s) const override;
   [[nodiscard]] std::string name() const override { return "eyring"; }
   [[nodiscard]] double eyring_stress_Pa() const { return tau0_; }
   [[nodiscard]] double limiting_shear_coefficient() const { return limit_; }
@@ -90,7 +83,6 @@ public:
   MixedLubricationTraction(std::unique_ptr<TractionModel> fluid, double boundary_coefficient)
       : fluid_(std::move(fluid)), mu_a_(boundary_coefficient) {}
   [[nodiscard]] double coefficient(const TractionState& s) const override;
-  void prepare(TractionState& s) const override { fluid_->prepare(s); }
   [[nodiscard]] std::string name() const override { return "mixed(" + fluid_->name() + ")"; }
   [[nodiscard]] std::vector<std::string> warnings() const override { return fluid_->warnings(); }
   /// Share of the load carried by asperities at film parameter Lambda (0..1).
