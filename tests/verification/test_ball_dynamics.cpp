@@ -256,11 +256,75 @@ TEST(BallDynamics, EnergyLedgerClosesWithTheCage) {
     // 5.002 J, imbalance 3.5e-4 J; the same with the inner ring free, drive and loads 2.097 J, dE -1.706 J, dissipated
     // 3.803 J, imbalance 1.2e-4 J. Without the pockets' elastic energy: 6.2e-3 J (inner-ring guided); without the
     // inner ring's land torques: 2.4 J; without the pocket and land damping powers: 0.028 and 0.038 J. The land's
-    // radial reaction on a free inner ring does ~5e-4 J here, below this ledger's resolution (not caught).
+    // radial reaction on a free inner ring does ~5e-4 J here, below this ledger's resolution: the momentum balance
+    // below catches it.
     EXPECT_LT(std::abs(imbalance), 1e-3 * std::abs(L.drive))
         << "drive " << L.drive << " J, dE " << L.energy_change << " J, dissipated " << L.dissipated
         << " J; mean powers: pocket " << L.pocket << " W, land " << L.land << " W, |cage damping| " << L.cage_damping
         << " W; largest pocket force " << L.largest_pocket_N << " N, land " << L.largest_land_N << " N";
+  }
+}
+
+// Momentum: with the inner ring free, the change of the moving bodies' linear momentum (balls, cage, inner ring)
+// equals the impulse of what acts on them from outside (the applied loads, the fixed outer ring's contacts and land,
+// the oil's drag), integrated with the state; the internal pairs (inner contacts, pockets, an inner-ring land)
+// cancel only if each reaction is applied. Both guidances, the cage thrown into its land and ahead of the balls as
+// in the ledger above, 1 ms. Measured 2026-12-17: largest |change - impulse| 4.8e-6 N s (axial, of 7.6 N s); without
+// the inner-ring land's radial reaction on the ring 0.030 N s (fails; the energy ledger cannot see it).
+TEST(BallDynamics, MomentumBalanceClosesWithAFreeRing) {
+  for (const CageGuidance guidance : {CageGuidance::outer_ring, CageGuidance::inner_ring}) {
+    SCOPED_TRACE(guidance == CageGuidance::inner_ring ? "inner-ring guided" : "outer-ring guided");
+    Case c = p1_case();
+    c.bearing.cage.guidance = guidance;
+    if (guidance == CageGuidance::inner_ring) c.bearing.cage.land_diameter_m = 0.135;
+    const QuasiStaticResult q = solve_quasi_static(c.bearing, c.lubricant, c.operating, c.options);
+    BallDynamicsOptions o = c.dynamics.ball;
+    o.oil_volume_fraction = c.losses.oil_volume_fraction;
+    ASSERT_TRUE(o.inner_ring_free);
+    BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
+    const int n = m.layout().size(), cs = m.layout().cage_start(), Z = m.layout().balls;
+    std::vector<double> y = m.initial_state(q);
+    const bool inner_land = guidance == CageGuidance::inner_ring;
+    y[cs + 1] = (inner_land ? y[1] : 0.0) + 0.5 * c.bearing.cage.land_clearance_m + 2e-6;
+    y[cs + 4] = 0.05;
+    y[cs + 9] *= 1.01;
+    double applied[5];
+    applied_load_vector(c.operating, applied);
+    const double mb = m.ball_mass_kg(), mc = m.cage_mass_kg(), mr = m.inner_ring_mass_kg();
+    y.resize(n + 6, 0.0); // + the external impulse, + its absolute value (the scale of the comparison)
+    StiffIntegratorOptions io;
+    io.relative_tolerance = c.dynamics.relative_tolerance;
+    io.absolute_tolerance = m.absolute_tolerances();
+    io.absolute_tolerance.resize(n + 6, 1e-6); // 1 uN s
+    io.max_order = c.dynamics.max_order;
+    BallDynamicsSnapshot s;
+    StiffIntegrator integ{n + 6,
+                          [&](double t, const double* state, double* rate) {
+                            try {
+                              m.snapshot(t, state, s, rate);
+                            } catch (const SolverError&) { return false; }
+                            for (int i = 0; i < 3; ++i) {
+                              rate[n + i] = applied[i] + s.external_force_N[i];
+                              rate[n + 3 + i] = std::abs(applied[i]) + std::abs(s.external_force_N[i]);
+                            }
+                            return true;
+                          },
+                          io};
+    integ.reset(0.0, y.data());
+    const auto momentum = [&](const double* state, double out[3]) {
+      for (int i = 0; i < 3; ++i) out[i] = mc * state[cs + 3 + i] + mr * state[3 + i];
+      for (int j = 0; j < Z; ++j)
+        for (int i = 0; i < 3; ++i) out[i] += mb * state[BallDynamicsLayout::ball(j) + 3 + i];
+    };
+    double P0[3], P1[3];
+    momentum(y.data(), P0);
+    integ.advance_to(1e-3, y.data());
+    momentum(y.data(), P1);
+    for (int i = 0; i < 3; ++i) {
+      const double change = P1[i] - P0[i], impulse = y[n + i], scale = y[n + 3 + i];
+      EXPECT_LT(std::abs(change - impulse), 1e-4 * scale)
+          << "axis " << i << ": momentum change " << change << " N s, impulse " << impulse << " N s of " << scale;
+    }
   }
 }
 

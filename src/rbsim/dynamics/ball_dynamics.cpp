@@ -335,7 +335,10 @@ void BallDynamicsModel::ball_terms(int j, double t, const double* y, BallTerms& 
   };
   raceway(outer_, c, v, w, fixed, rf);
   add_contact(false);
-  if (rec != nullptr) rec->outer = rf.state;
+  if (rec != nullptr) {
+    rec->outer = rf.state;
+    for (int i = 0; i < 3; ++i) record_->external_force_N[i] += rf.force[i];
+  }
   for (std::size_t k = 0; k < inner_.size(); ++k) {
     raceway(inner_[k], c, v, w, inner, rf);
     add_contact(true);
@@ -348,7 +351,10 @@ void BallDynamicsModel::ball_terms(int j, double t, const double* y, BallTerms& 
       const double Cd = sphere_drag_coefficient(mixture_density_ * speed * D_ / mixture_viscosity_);
       const double Fd = constants::pi / 8.0 * Cd * mixture_density_ * D_ * D_ * speed * speed;
       for (int i = 0; i < 3; ++i) out.force[i] -= Fd * v[i] / speed;
-      if (record_ != nullptr) record_->drag_power_W += Fd * speed;
+      if (record_ != nullptr) {
+        record_->drag_power_W += Fd * speed;
+        for (int i = 0; i < 3; ++i) record_->external_force_N[i] -= Fd * v[i] / speed;
+      }
     }
   }
   if (o_.cage) pocket(j, t, c, v, w, cg, out);
@@ -501,7 +507,11 @@ void BallDynamicsModel::assemble(const double* y, const Assembly& sum, double* y
         ydot[4] += land_force * ny / m_ring_;
         ydot[5] += land_force * nz / m_ring_;
       }
-      if (record_ != nullptr) record_->cage_damping_power_W += (land_force - elastic) * rate;
+      if (record_ != nullptr) {
+        record_->cage_damping_power_W += (land_force - elastic) * rate;
+        if (!inner_land)
+          record_->external_force_N[1] -= land_force * ny, record_->external_force_N[2] -= land_force * nz;
+      }
       if (!o_.conservative) {
         const double vrel = (cage_w[0] - land_speed) * land_radius_;
         const double f = o_.land_friction * land_force * std::tanh(vrel / o_.pocket_friction_regularisation_m_s);

@@ -72,6 +72,9 @@ struct BallDynamicsSnapshot {
   double pocket_power_W = 0.0, land_power_W = 0.0, drag_power_W = 0.0;
   /// sum (F - F_elastic) dx/dt of the pocket and land contacts: their normal damping and clipping
   double cage_damping_power_W = 0.0;
+  /// What acts on the moving bodies (balls, cage, inner ring) from outside them: the fixed outer ring (its contacts
+  /// and, for an outer-ring guided cage, its land) and the oil's drag on the balls; the applied loads are not in it.
+  double external_force_N[3] = {0, 0, 0};
   /// about the axis, supplied to keep the inner ring at speed (against the balls and, on an inner-ring guided cage,
   /// the land's friction and drag)
   double drive_torque_Nm = 0.0;
@@ -100,6 +103,10 @@ public:
   void snapshot(double t, const double* y, BallDynamicsSnapshot& out, double* ydot = nullptr);
   [[nodiscard]] std::string describe(const double* y) const;
   [[nodiscard]] double epicyclic_cage_speed_rad_s() const;
+  /// The bodies' masses as the model uses them (kg).
+  [[nodiscard]] double ball_mass_kg() const { return m_b_; }
+  [[nodiscard]] double cage_mass_kg() const { return m_cage_; }
+  [[nodiscard]] double inner_ring_mass_kg() const { return m_ring_; }
 
 private:
   struct Groove {
