@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -160,6 +161,41 @@ TEST(BallDynamics, EnergyLedgerClosesOnTheSamples) {
 }
 
 namespace {
+/// The cage of state y started 2 um into its land moving outwards at 0.05 m/s and turning 1 % faster than the balls
+/// orbit (its pocket walls reach them after ~0.5 ms): land and pocket impacts within the first millisecond.
+void throw_cage_into_its_land(const Case& c, const BallDynamicsModel& m, std::vector<double>& y) {
+  const int cs = m.layout().cage_start();
+  const bool inner_land = c.bearing.cage.guidance == CageGuidance::inner_ring;
+  y[cs + 1] = (inner_land ? y[1] : 0.0) + 0.5 * c.bearing.cage.land_clearance_m + 2e-6;
+  y[cs + 4] = 0.05;
+  y[cs + 9] *= 1.01;
+}
+
+/// CVODE (the case's tolerance and order, dense Jacobian by differences) on the model's state extended by `extra`
+/// accumulators, whose rates `accumulate(snapshot, state, rates)` sets from the snapshot of each evaluated state:
+/// works and impulses integrated with the state under the integrator's error control (absolute tolerance
+/// `extra_tolerance`). Sums over samples resolve neither the impacts nor the traction's microsecond swings.
+StiffIntegrator
+integrator_with_accumulators(BallDynamicsModel& m, const Case& c, int extra, double extra_tolerance,
+                             BallDynamicsSnapshot& s,
+                             std::function<void(const BallDynamicsSnapshot&, const double*, double*)> accumulate) {
+  const int n = m.layout().size();
+  StiffIntegratorOptions io;
+  io.relative_tolerance = c.dynamics.relative_tolerance;
+  io.absolute_tolerance = m.absolute_tolerances();
+  io.absolute_tolerance.resize(n + extra, extra_tolerance);
+  io.max_order = c.dynamics.max_order;
+  return StiffIntegrator{n + extra,
+                         [&m, &s, n, accumulate](double t, const double* state, double* rate) {
+                           try {
+                             m.snapshot(t, state, s, rate);
+                           } catch (const SolverError&) { return false; }
+                           accumulate(s, state, rate + n);
+                           return true;
+                         },
+                         io};
+}
+
 struct CageLedger {
   double drive = 0.0, dissipated = 0.0, energy_change = 0.0, pocket = 0.0, land = 0.0, cage_damping = 0.0;
   double largest_pocket_N = 0.0, largest_land_N = 0.0;
@@ -178,40 +214,27 @@ CageLedger cage_ledger(Case c, double duration_s, bool free_ring = false) {
   o.film_compliance = false;
   o.inner_ring_free = free_ring;
   BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
-  const int n = m.layout().size(), cs = m.layout().cage_start();
+  const int n = m.layout().size();
   std::vector<double> y = m.initial_state(q);
   y[0] = q.axial_displacement_m;
   y[1] = q.radial_displacement_y_m;
   y[2] = q.radial_displacement_z_m;
   double applied[5];
   applied_load_vector(c.operating, applied);
-  const bool inner_land = c.bearing.cage.guidance == CageGuidance::inner_ring;
-  y[cs + 1] = (inner_land ? y[1] : 0.0) + 0.5 * c.bearing.cage.land_clearance_m + 2e-6;
-  y[cs + 4] = 0.05;
-  y[cs + 9] *= 1.01;    // the cage 1 % ahead of the balls: its pocket walls reach them after ~0.5 ms
+  throw_cage_into_its_land(c, m, y);
   y.resize(n + 3, 0.0); // + drive work, dissipated work, the applied loads' work on a free ring
-  StiffIntegratorOptions io;
-  io.relative_tolerance = c.dynamics.relative_tolerance;
-  io.absolute_tolerance = m.absolute_tolerances();
-  io.absolute_tolerance.resize(n + 3, 1e-9); // 1 nJ
-  io.max_order = c.dynamics.max_order;
   const double omega = c.operating.inner_speed_rad_s;
   CageLedger L;
   BallDynamicsSnapshot s;
-  StiffIntegrator integ{n + 3,
-                        [&](double t, const double* state, double* rate) {
-                          try {
-                            m.snapshot(t, state, s, rate);
-                          } catch (const SolverError&) { return false; }
-                          rate[n] = s.drive_torque_Nm * omega;
-                          rate[n + 1] = s.raceway_sliding_power_W + s.spin_power_W + s.raceway_damping_power_W +
-                                        s.drag_power_W + s.pocket_power_W + s.land_power_W + s.cage_damping_power_W;
-                          // Forces on the translation rates, moments (y, z) on the tilt rates.
-                          rate[n + 2] = applied[0] * state[3] + applied[1] * state[4] + applied[2] * state[5] +
-                                        applied[3] * state[8] + applied[4] * state[9];
-                          return true;
-                        },
-                        io};
+  StiffIntegrator integ = integrator_with_accumulators(
+      m, c, 3, 1e-9, s, [&](const BallDynamicsSnapshot& r, const double* state, double* rate) {
+        rate[0] = r.drive_torque_Nm * omega;
+        rate[1] = r.raceway_sliding_power_W + r.spin_power_W + r.raceway_damping_power_W + r.drag_power_W +
+                  r.pocket_power_W + r.land_power_W + r.cage_damping_power_W;
+        // Forces on the translation rates, moments (y, z) on the tilt rates.
+        rate[2] = applied[0] * state[3] + applied[1] * state[4] + applied[2] * state[5] + applied[3] * state[8] +
+                  applied[4] * state[9];
+      });
   integ.reset(0.0, y.data());
   const double E0 = m.energy(0.0, y.data());
   const int outputs = 200;
@@ -284,32 +307,19 @@ TEST(BallDynamics, MomentumBalanceClosesWithAFreeRing) {
     BallDynamicsModel m(c.bearing, c.lubricant, c.operating, c.losses.traction, o);
     const int n = m.layout().size(), cs = m.layout().cage_start(), Z = m.layout().balls;
     std::vector<double> y = m.initial_state(q);
-    const bool inner_land = guidance == CageGuidance::inner_ring;
-    y[cs + 1] = (inner_land ? y[1] : 0.0) + 0.5 * c.bearing.cage.land_clearance_m + 2e-6;
-    y[cs + 4] = 0.05;
-    y[cs + 9] *= 1.01;
+    throw_cage_into_its_land(c, m, y);
     double applied[5];
     applied_load_vector(c.operating, applied);
     const double mb = m.ball_mass_kg(), mc = m.cage_mass_kg(), mr = m.inner_ring_mass_kg();
     y.resize(n + 6, 0.0); // + the external impulse, + its absolute value (the scale of the comparison)
-    StiffIntegratorOptions io;
-    io.relative_tolerance = c.dynamics.relative_tolerance;
-    io.absolute_tolerance = m.absolute_tolerances();
-    io.absolute_tolerance.resize(n + 6, 1e-6); // 1 uN s
-    io.max_order = c.dynamics.max_order;
     BallDynamicsSnapshot s;
-    StiffIntegrator integ{n + 6,
-                          [&](double t, const double* state, double* rate) {
-                            try {
-                              m.snapshot(t, state, s, rate);
-                            } catch (const SolverError&) { return false; }
-                            for (int i = 0; i < 3; ++i) {
-                              rate[n + i] = applied[i] + s.external_force_N[i];
-                              rate[n + 3 + i] = std::abs(applied[i]) + std::abs(s.external_force_N[i]);
-                            }
-                            return true;
-                          },
-                          io};
+    StiffIntegrator integ = integrator_with_accumulators(
+        m, c, 6, 1e-6, s, [&](const BallDynamicsSnapshot& r, const double*, double* rate) { // 1 uN s
+          for (int i = 0; i < 3; ++i) {
+            rate[i] = applied[i] + r.external_force_N[i];
+            rate[3 + i] = std::abs(applied[i]) + std::abs(r.external_force_N[i]);
+          }
+        });
     integ.reset(0.0, y.data());
     const auto momentum = [&](const double* state, double out[3]) {
       for (int i = 0; i < 3; ++i) out[i] = mc * state[cs + 3 + i] + mr * state[3 + i];
