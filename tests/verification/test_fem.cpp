@@ -3,8 +3,10 @@
 // energy balance, a slab with radiation against its scalar solution, and the input checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "rbsim/core/constants.hpp"
@@ -308,6 +310,167 @@ TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
   EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9);
   EXPECT_LT(s.energy_imbalance_relative, 1e-9);
   EXPECT_GT(s.bodies.at("inner_contact_4").max_K, s.bodies.at("needles").max_K);
+  EXPECT_GT(s.bodies.at("needles").min_K, 313.15);
+}
+
+namespace {
+
+/// Two blocks of height H, [0, La] and [La + gap, La + gap + Lb], meshed independently (4 x 3 and 5 x ny_b
+/// quadrilaterals: for ny_b != 3 side b's nodes do not face side a's) into a Gmsh 2.2 file: bodies "a", "b";
+/// surfaces "left", "a_face", "b_face", "right", "sides".
+std::string write_two_blocks(const std::string& path, double La, double gap, double Lb, double H, int ny_b) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fprintf(f, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n7\n");
+  std::fprintf(f, "1 1 \"left\"\n1 2 \"a_face\"\n1 3 \"b_face\"\n1 4 \"right\"\n1 5 \"sides\"\n");
+  std::fprintf(f, "2 1 \"a\"\n2 2 \"b\"\n$EndPhysicalNames\n");
+  struct Block {
+    double x0, x1;
+    int nx, ny, body;
+  };
+  const Block blocks[2] = {{0.0, La, 4, 3, 1}, {La + gap, La + gap + Lb, 5, ny_b, 2}};
+  std::vector<std::string> nodes, elements;
+  int node = 0;
+  char line[200];
+  for (const Block& b : blocks) {
+    const int first = node + 1;
+    for (int j = 0; j <= b.ny; ++j)
+      for (int i = 0; i <= b.nx; ++i) {
+        std::snprintf(line, sizeof line, "%d %.17g %.17g 0\n", ++node, b.x0 + (b.x1 - b.x0) * i / b.nx, H * j / b.ny);
+        nodes.emplace_back(line);
+      }
+    const auto id = [&](int i, int j) { return first + j * (b.nx + 1) + i; };
+    for (int j = 0; j < b.ny; ++j)
+      for (int i = 0; i < b.nx; ++i) {
+        std::snprintf(line, sizeof line, "3 2 %d %d %d %d %d %d\n", b.body, b.body, id(i, j), id(i + 1, j),
+                      id(i + 1, j + 1), id(i, j + 1));
+        elements.emplace_back(line);
+      }
+    for (int j = 0; j < b.ny; ++j) // the left and right faces of the block
+      for (const int i : {0, b.nx}) {
+        const int surface = b.body == 1 ? (i == 0 ? 1 : 2) : (i == 0 ? 3 : 4);
+        std::snprintf(line, sizeof line, "1 2 %d %d %d %d\n", surface, 10 + surface, id(i, j), id(i, j + 1));
+        elements.emplace_back(line);
+      }
+    for (int i = 0; i < b.nx; ++i)
+      for (const int j : {0, b.ny}) {
+        std::snprintf(line, sizeof line, "1 2 5 15 %d %d\n", id(i, j), id(i + 1, j));
+        elements.emplace_back(line);
+      }
+  }
+  std::fprintf(f, "$Nodes\n%zu\n", nodes.size());
+  for (const auto& n : nodes) std::fputs(n.c_str(), f);
+  std::fprintf(f, "$EndNodes\n$Elements\n%zu\n", elements.size());
+  for (std::size_t k = 0; k < elements.size(); ++k) std::fprintf(f, "%zu %s", k + 1, elements[k].c_str());
+  std::fprintf(f, "$EndElements\n");
+  std::fclose(f);
+  return path;
+}
+
+/// The gap-layer check of two blocks (below) with side b meshed by ny_b rows, to `tolerance_K`.
+void check_gap_layer_between_two_blocks(int ny_b, double tolerance_K) {
+  SCOPED_TRACE(ny_b == 3 ? "matching faces" : "non-matching faces");
+  const double La = 0.02, gap = 2e-6, Lb = 0.03, H = 0.01, k = 40.0, h = 5e4, q = 2e5, T0 = 300.0, T1 = 320.0;
+  const Mesh mesh = Mesh::from_gmsh(
+      write_two_blocks(testing::TempDir() + "/two_blocks_" + std::to_string(ny_b) + ".msh", La, gap, Lb, H, ny_b),
+      Geometry::planar);
+  Problem pb;
+  pb.materials["a"] = {k, 0.0, {}};
+  pb.materials["b"] = {k, 0.0, {}};
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_K = T0;
+  pb.boundaries["left"] = fixed;
+  fixed.temperature_K = T1;
+  pb.boundaries["right"] = fixed;
+  pb.gaps["a_face"] = {"b_face", h, q, 2.0 * gap};
+  const Solution s = solve_steady(mesh, pb);
+  // [k/La + h, -h; -h, k/Lb + h] (Ta, Tb) = (k T0 / La + q/2, k T1 / Lb + q/2)
+  const double a11 = k / La + h, a22 = k / Lb + h, r1 = k * T0 / La + 0.5 * q, r2 = k * T1 / Lb + 0.5 * q;
+  const double det = a11 * a22 - h * h, Ta = (r1 * a22 + h * r2) / det, Tb = (a11 * r2 + h * r1) / det;
+  for (const double y : {0.0, 0.37 * H, H}) {
+    EXPECT_NEAR(s.at({La, y, 0.0}), Ta, tolerance_K);
+    EXPECT_NEAR(s.at({La + gap, y, 0.0}), Tb, tolerance_K);
+    EXPECT_NEAR(s.at({0.5 * La, y, 0.0}), 0.5 * (T0 + Ta), tolerance_K);
+  }
+  EXPECT_NEAR(s.heat_generated_W, q * H, 1e-9 * q * H);
+  EXPECT_NEAR(s.boundary_outflow_W.at("left") + s.boundary_outflow_W.at("right"), q * H, 1e-6 * q * H);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+  const double bulge = q / (2.0 * h), s_peak = std::clamp(0.5 + (Tb - Ta) / (2.0 * bulge), 0.0, 1.0);
+  const double peak = Ta + (Tb - Ta) * s_peak + bulge * s_peak * (1.0 - s_peak);
+  EXPECT_NEAR(s.gap_layers.at("a_face").max_K, peak, tolerance_K);
+  EXPECT_NEAR(s.gap_layers.at("a_face").mean_K, 0.5 * (Ta + Tb) + q / (12.0 * h), tolerance_K);
+  // A layer whose side b is out of reach, and one naming a surface the mesh lacks.
+  pb.gaps["a_face"].max_gap_m = 0.5 * gap;
+  EXPECT_THROW(solve_steady(mesh, pb), ModelError);
+  pb.gaps["a_face"] = {"no_such_face", h, q, 2.0 * gap};
+  EXPECT_THROW(solve_steady(mesh, pb), InputError);
+  pb.gaps["a_face"] = {"b_face", 0.0, q, 2.0 * gap};
+  EXPECT_THROW(solve_steady(mesh, pb), InputError);
+}
+
+} // namespace
+
+// A gap layer (heat_problem.hpp, GapLayer) between two blocks that do not share nodes: fixed temperatures at the outer
+// ends, h across the gap and q released in it, half to each side. The field is linear in each block with the face
+// temperatures of the 1D balance k (T_a - T_0) / La = h (T_b - T_a) + q / 2, k (T_b - T_1) / Lb = h (T_a - T_b) + q
+// / 2. Q1 elements reproduce it to round-off where the faces' nodes face each other; where they do not (side b's shape
+// functions kink inside side a's faces, integrated by an iterated Gauss rule) to 1e-4 of the 68 K rise. The ledger
+// closes either way, and the layer's peak and mean are those of the heated slab between the two faces.
+TEST(Fem, GapLayerBetweenTwoBlocksMatchesTheSlabSolution) {
+  check_gap_layer_between_two_blocks(3, 1e-8);
+  check_gap_layer_between_two_blocks(5, 5e-3); // measured 4.3e-3 K
+}
+
+// The section with film layers: no film bodies; each contact is a needle flat "inner_contact_J" of exactly 2 b facing
+// "inner_contact_J_raceway", the raceway's radial projection of the flat (2 b r / (r + t)); with the gap layers the
+// contact heat is all in the field and leaves through the oil.
+TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
+  NeedleSectionSpec spec;
+  spec.shaft_radius_m = 7.305e-3;
+  spec.pitch_radius_m = 8.305e-3;
+  spec.needle_diameter_m = 2e-3;
+  spec.outer_raceway_radius_m = 9.305e-3;
+  spec.outer_radius_m = 12e-3;
+  spec.needles = 26;
+  spec.film = ContactFilm::layer;
+  for (int j = 0; j < 26; ++j) { // loaded on one side of the bearing, unloaded (the floor) on the other
+    spec.inner_half_width_m.push_back(j < 13 ? 25e-6 : 0.0);
+    spec.outer_half_width_m.push_back(j < 13 ? 28e-6 : 0.0);
+  }
+  const NeedleSection sec = needle_bearing_section(spec, testing::TempDir() + "/p0_section_layers.msh");
+  EXPECT_EQ(sec.mesh.body_ids().size(), 3u);
+  EXPECT_EQ(sec.mesh.boundary_ids().count("contact_sides"), 0u);
+  const double t = spec.film_thickness_m, ri = spec.shaft_radius_m, ro = spec.outer_raceway_radius_m;
+  for (int j : {3, 20}) {
+    const double bi = j < 13 ? 25e-6 : spec.min_half_width_m, bo = j < 13 ? 28e-6 : spec.min_half_width_m;
+    EXPECT_NEAR(sec.inner_contact_size[j], 2.0 * bi, 1e-9 * bi) << j;
+    EXPECT_NEAR(sec.outer_contact_size[j], 2.0 * bo, 1e-9 * bo) << j;
+    for (const char* side : {"inner_contact_", "outer_contact_"})
+      for (const char* suffix : {"", "_raceway"})
+        EXPECT_EQ(sec.mesh.boundary_ids().count(side + std::to_string(j) + suffix), 1u) << side << j << suffix;
+  }
+  Problem pb;
+  pb.materials["shaft"] = pb.materials["needles"] = pb.materials["outer_ring"] = {40.0, 0.0, {}};
+  double heat = 0.0;
+  for (int j = 0; j < 26; ++j)
+    for (const bool inner : {true, false}) {
+      const std::string name = std::string(inner ? "inner_contact_" : "outer_contact_") + std::to_string(j);
+      const double W = 0.01 * (1 + j % 5), flat = (inner ? sec.inner_contact_size : sec.outer_contact_size)[j];
+      const double b = 0.5 * flat;
+      pb.gaps[name] = {name + "_raceway", 0.5 / t, W / flat, 2.0 * t + b * b / (inner ? ri : ro)};
+      heat += W;
+    }
+  BoundaryCondition oil;
+  oil.kind = BoundaryCondition::Kind::convection;
+  oil.heat_transfer_W_per_m2K = 800.0;
+  oil.temperature_K = 313.15;
+  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface"}) pb.boundaries[b] = oil;
+  const Solution s = solve_steady(sec.mesh, pb);
+  EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9);
+  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+  // A heated contact is warmer than its needle's surface on average, and its layer peaks above its faces' mean.
+  EXPECT_GT(s.gap_layers.at("inner_contact_4").mean_K, s.surfaces.at("needle_surface").mean_K);
+  EXPECT_GT(s.gap_layers.at("inner_contact_4").max_K, s.surfaces.at("inner_contact_4").mean_K);
   EXPECT_GT(s.bodies.at("needles").min_K, 313.15);
 }
 

@@ -87,6 +87,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   spec.needles = Z;
   spec.size_m = fc.size_m;
   spec.film_thickness_m = fc.film_thickness_m;
+  spec.film = fc.film_model == "body" ? fem::ContactFilm::body : fem::ContactFilm::layer;
   spec.length_m = solid ? g.element_length_m : 0.0;
   spec.layers = fc.layers;
   spec.ring_length_m = fc.ring_width_m;
@@ -112,7 +113,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   pb.materials["shaft"] = {k_ring, 0.0, {}};
   pb.materials["outer_ring"] = {k_ring, 0.0, {}};
   // The loss model's heat where it places it (heat_placement.hpp): the heat generated in the needles (needle-needle
-  // sliding, cage) in the needle bodies, each contact's heat in its film body.
+  // sliding, cage) in the needle bodies, each contact's heat in its film (body or layer).
   const HeatPlacement heat = place_heat(ml.losses);
   pb.materials["needles"] = {k_needle, heat.elements_W * per / section.mesh.body_measure("needles"), {}};
   run.heat_W = heat.elements_W;
@@ -129,7 +130,15 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
       const double k_film = fc.film ? h_film * t : k_steel;
       const std::vector<double>& per_element = inner ? heat.inner_per_element_W : heat.outer_per_element_W;
       const double W = j < static_cast<int>(per_element.size()) ? per_element[j] : 0.0;
-      pb.materials[name] = {k_film, W * per / section.mesh.body_measure(name), {}};
+      if (spec.film == fem::ContactFilm::body) {
+        pb.materials[name] = {k_film, W * per / section.mesh.body_measure(name), {}};
+      } else {
+        // The flat faces the raceway across t (t plus the raceway's sag b^2 / 2r at the flat's ends).
+        const double flat = (inner ? section.inner_contact_size : section.outer_contact_size)[j]; // m or m^2
+        const double b = 0.5 * flat / (solid ? g.element_length_m : 1.0);
+        const double r = inner ? spec.shaft_radius_m : spec.outer_raceway_radius_m;
+        pb.gaps[name] = {name + "_raceway", k_film / t, W * per / flat, 2.0 * t + b * b / r};
+      }
       run.heat_W += W;
       run.energy.heat_in_by_body_W[inner ? "inner_contacts" : "outer_contacts"] += W;
     }
@@ -140,7 +149,8 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   pb.boundaries["shaft_surface"] = convection(h_oil[0], T_oil);
   pb.boundaries["needle_surface"] = convection(h_oil[1], T_oil);
   pb.boundaries["outer_raceway"] = convection(h_oil[2], T_oil);
-  pb.boundaries["contact_sides"] = convection(h_oil[1], T_oil);
+  if (section.mesh.boundary_ids().count("contact_sides") != 0)
+    pb.boundaries["contact_sides"] = convection(h_oil[1], T_oil);
   if (solid) pb.boundaries["end_faces"] = convection(h_oil[1], T_oil); // the needle ends and ring faces in oil
   if (section.mesh.boundary_ids().count("shaft_ends") != 0) {
     // The shaft beyond the bearing: air, free or forced by its own rotation (as the network's exposed shaft).
@@ -166,11 +176,15 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
   run.energy_imbalance_relative = solution->energy_imbalance_relative;
   run.energy = fem_ledger(*solution, 1.0 / per, ml.losses, std::move(run.energy.heat_in_by_body_W));
   for (const char* b : {"shaft", "needles", "outer_ring"}) run.bodies[b] = solution->bodies.at(b);
+  // The films' temperature: of the film bodies, or of the film layers across their thickness.
   fem::RangeStats films{1e300, -1e300, 0.0};
   double film_measure = 0.0;
-  for (const auto& [name, r] : solution->bodies)
-    if (name.find("_contact_") != std::string::npos) {
-      const double m = section.mesh.body_measure(name);
+  const auto& film_ranges = spec.film == fem::ContactFilm::body ? solution->bodies : solution->gap_layers;
+  for (int j = 0; j < Z; ++j)
+    for (const bool inner : {true, false}) {
+      const std::string name = std::string(inner ? "inner_contact_" : "outer_contact_") + std::to_string(j);
+      const fem::RangeStats& r = film_ranges.at(name);
+      const double m = (inner ? section.inner_contact_size : section.outer_contact_size)[j];
       films.min_K = std::min(films.min_K, r.min_K);
       films.max_K = std::max(films.max_K, r.max_K);
       films.mean_K += r.mean_K * m;

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
@@ -72,7 +73,8 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
   std::vector<gmsh::vectorpair> map;
   occ::cut({{2, ring_outer}}, {{2, ring_bore}}, out, map);
   const int ring = out.at(0).second;
-  gmsh::vectorpair tools;
+  const bool film_bodies = s.film == ContactFilm::body;
+  gmsh::vectorpair tools, raceway_marks;
   std::vector<int> needle_tag(Z), inner_film(Z), outer_film(Z);
   double b_min = 1e9, b_max = 0.0;
   for (int j = 0; j < Z; ++j) {
@@ -84,6 +86,27 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     // Flats at sqrt(Rn^2 - b^2) from the needle centre, the inner one t above the shaft.
     const double hi = std::sqrt(Rn * Rn - bi * bi), ho = std::sqrt(Rn * Rn - bo * bo);
     const double d = ri + t + hi;
+    if (!film_bodies) {
+      // Film layers: the outline drawn - the flats of a lightly loaded contact are shallower (b^2 / 2 Rn) than the
+      // kernel's tolerance, too shallow to cut off the disk. u along the needle's axis, v across it.
+      const auto point = [&](double u, double v) { return occ::addPoint(u * c - v * sn, u * sn + v * c, 0.0); };
+      const int centre = point(d, 0.0);
+      const int in_minus = point(ri + t, -bi), in_plus = point(ri + t, bi);
+      const int out_plus = point(ro - t, bo), out_minus = point(ro - t, -bo);
+      // Counter-clockwise (a clockwise loop gives inverted cells).
+      const int loop =
+          occ::addCurveLoop({occ::addLine(in_plus, in_minus), occ::addCircleArc(in_minus, centre, out_minus),
+                             occ::addLine(out_minus, out_plus), occ::addCircleArc(out_plus, centre, in_plus)});
+      needle_tag[j] = occ::addPlaneSurface({loop});
+      tools.push_back({2, needle_tag[j]});
+      // The raceway under each flat (its radial projection) split off by points on the circles.
+      for (const auto& [radius, u, b] : {std::tuple{ri, ri + t, bi}, std::tuple{ro, ro - t, bo}})
+        for (const double side : {-1.0, 1.0}) {
+          const double phi = psi + side * std::atan2(b, u);
+          raceway_marks.push_back({0, occ::addPoint(radius * std::cos(phi), radius * std::sin(phi), 0.0)});
+        }
+      continue;
+    }
     const int disk = occ::addDisk(d * c, d * sn, 0.0, Rn, Rn);
     // Caps beyond the flats, cut off the needle (rectangles in the needle's frame, rotated to psi).
     const int cap_in = occ::addRectangle(d - Rn - 1e-3, -Rn, 0.0, 1e-3 + (Rn - hi), 2.0 * Rn);
@@ -91,6 +114,7 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     occ::rotate({{2, cap_in}, {2, cap_out}}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, psi);
     occ::cut({{2, disk}}, {{2, cap_in}, {2, cap_out}}, out, map);
     needle_tag[j] = out.at(0).second;
+    tools.push_back({2, needle_tag[j]});
     // Films: from the flat into the raceway, trimmed by the raceway circle (exact conformity on both sides).
     const double sag_i = bi * bi / ri, sag_o = bo * bo / ro;
     const int fi = occ::addRectangle(ri - 2.0 * sag_i - 1e-7, -bi, 0.0, (d - hi) - (ri - 2.0 * sag_i - 1e-7), 2.0 * bi);
@@ -102,11 +126,12 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     const int bore_copy = occ::addDisk(0.0, 0.0, 0.0, ro, ro);
     occ::intersect({{2, fo}}, {{2, bore_copy}}, out, map);
     outer_film[j] = out.at(0).second;
-    tools.push_back({2, needle_tag[j]});
     tools.push_back({2, inner_film[j]});
     tools.push_back({2, outer_film[j]});
   }
   // Shared boundaries: one conforming mesh over all bodies.
+  // The marks after the needles and films, so that the fragment map's pieces keep their indices.
+  tools.insert(tools.end(), raceway_marks.begin(), raceway_marks.end());
   occ::fragment({{2, shaft_disk}, {2, ring}}, tools, out, map);
   occ::synchronize();
   const auto pieces = [&](std::size_t k) {
@@ -116,32 +141,96 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
   };
   const std::vector<int> shaft_surfaces = pieces(0), ring_surfaces = pieces(1);
   std::vector<int> needle_surfaces;
+  const int per_needle = film_bodies ? 3 : 1;
   std::vector<std::vector<int>> inner_films(Z), outer_films(Z);
   for (int j = 0; j < Z; ++j) {
-    for (int tag : pieces(2 + 3 * j)) needle_surfaces.push_back(tag);
+    for (int tag : pieces(2 + per_needle * j)) needle_surfaces.push_back(tag);
+    if (!film_bodies) continue;
     inner_films[j] = pieces(3 + 3 * j);
     outer_films[j] = pieces(4 + 3 * j);
   }
   NeedleSection result;
-  // Sizes: the film thickness at the contacts, growing to size_m over ~20 contact widths.
-  std::vector<double> film_curves;
-  for (int j = 0; j < Z; ++j)
-    for (const auto* films : {&inner_films[j], &outer_films[j]})
-      for (int tag : *films) {
-        gmsh::vectorpair boundary;
-        gmsh::model::getBoundary({{2, tag}}, boundary, false, false, false);
-        for (const auto& [dim, c] : boundary) film_curves.push_back(static_cast<double>(c));
+  // Film layers: the needles' flats, told from their arcs by where their chord's middle lies - the film thickness
+  // off the raceway, on the needle's axis (contact_of: the flat's physical tag, 0 for the arcs).
+  const auto contact_of = [&](const double centre[2]) {
+    const double radius = std::hypot(centre[0], centre[1]);
+    const bool inner = std::abs(radius - (ri + t)) < 0.25 * t, outer = std::abs(radius - (ro - t)) < 0.25 * t;
+    if (!inner && !outer) return 0;
+    const double step = 2.0 * constants::pi / Z, psi = std::atan2(centre[1], centre[0]);
+    const int j = static_cast<int>(std::lround(psi / step) % Z + Z) % Z;
+    return first_contact + (inner ? 0 : Z) + j;
+  };
+  // Film layers: the raceway under contact k, between two marks (0 elsewhere): its centre within the flat's angle.
+  const auto raceway_under = [&](const double centre[2], bool inner) {
+    const double radius = inner ? ri : ro, step = 2.0 * constants::pi / Z, psi = std::atan2(centre[1], centre[0]);
+    if (std::hypot(centre[0], centre[1]) < 0.9 * radius) return 0;
+    const int j = static_cast<int>(std::lround(psi / step) % Z + Z) % Z;
+    const double off = std::remainder(psi - step * j, 2.0 * constants::pi);
+    const double b = b_of(inner ? s.inner_half_width_m : s.outer_half_width_m, j);
+    return std::abs(off) < std::atan2(b, inner ? ri + t : ro - t) ? first_contact + 2 * Z + (inner ? 0 : Z) + j : 0;
+  };
+  std::vector<std::vector<double>> flats(2 * Z); // film layers: the flat curves of each contact
+  if (!film_bodies)
+    for (int tag : needle_surfaces) {
+      gmsh::vectorpair boundary;
+      gmsh::model::getBoundary({{2, tag}}, boundary, false, false, false);
+      for (const auto& [d, c] : boundary) {
+        double x0 = 0.0, y0 = 0.0, z0 = 0.0, x1 = 0.0, y1 = 0.0, z1 = 0.0;
+        gmsh::model::getBoundingBox(1, std::abs(c), x0, y0, z0, x1, y1, z1);
+        const double centre[2] = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+        if (const int k = contact_of(centre); k != 0) flats[k - first_contact].push_back(std::abs(c));
       }
-  const int distance = gmsh::model::mesh::field::add("Distance");
-  gmsh::model::mesh::field::setNumbers(distance, "CurvesList", film_curves);
-  gmsh::model::mesh::field::setNumber(distance, "NumPointsPerCurve", 40); // Gmsh 4.8 name
-  const int threshold = gmsh::model::mesh::field::add("Threshold");
-  gmsh::model::mesh::field::setNumber(threshold, "InField", distance);
-  gmsh::model::mesh::field::setNumber(threshold, "SizeMin", std::min(2.0 * t, 0.5 * b_min));
-  gmsh::model::mesh::field::setNumber(threshold, "SizeMax", s.size_m);
-  gmsh::model::mesh::field::setNumber(threshold, "DistMin", t);
-  gmsh::model::mesh::field::setNumber(threshold, "DistMax", 20.0 * b_max + 10.0 * s.size_m * 0.1);
-  gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
+    }
+  // Sizes at the contacts, growing to size_m over ~20 contact widths. Film bodies: the film thickness; film layers:
+  // half the narrowest loaded contact's half-width on both sides of the gap (4 elements across a contact), four
+  // times the floor at unloaded contacts (whose flat only carries the floor's oil conductance). Halving both moved
+  // the P0 section's temperatures by < 0.05 K (docs/theory/fem.md, "Contact layers").
+  const auto refine_near = [&](const std::vector<double>& curves, double size_min, double dist_min, double dist_max) {
+    const int distance = gmsh::model::mesh::field::add("Distance");
+    gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
+    gmsh::model::mesh::field::setNumber(distance, "NumPointsPerCurve", 40); // Gmsh 4.8 name
+    const int threshold = gmsh::model::mesh::field::add("Threshold");
+    gmsh::model::mesh::field::setNumber(threshold, "InField", distance);
+    gmsh::model::mesh::field::setNumber(threshold, "SizeMin", size_min);
+    gmsh::model::mesh::field::setNumber(threshold, "SizeMax", s.size_m);
+    gmsh::model::mesh::field::setNumber(threshold, "DistMin", dist_min);
+    gmsh::model::mesh::field::setNumber(threshold, "DistMax", dist_max);
+    return static_cast<double>(threshold);
+  };
+  if (film_bodies) {
+    std::vector<double> film_curves;
+    for (int j = 0; j < Z; ++j)
+      for (const auto* films : {&inner_films[j], &outer_films[j]})
+        for (int tag : *films) {
+          gmsh::vectorpair boundary;
+          gmsh::model::getBoundary({{2, tag}}, boundary, false, false, false);
+          for (const auto& [dim, c] : boundary) film_curves.push_back(static_cast<double>(c));
+        }
+    gmsh::model::mesh::field::setAsBackgroundMesh(static_cast<int>(
+        refine_near(film_curves, std::min(2.0 * t, 0.5 * b_min), t, 20.0 * b_max + 10.0 * s.size_m * 0.1)));
+  } else {
+    // Two groups, loaded and unloaded contacts (one field per contact makes Gmsh's size queries 50 times dearer).
+    std::vector<double> curves[2];
+    double b_low[2] = {1e9, 1e9}, b_high[2] = {0.0, 0.0};
+    for (int k = 0; k < 2 * Z; ++k) {
+      if (flats[k].size() != 1)
+        throw ModelError("fem: contact " + std::to_string(k) + " of the section has " +
+                         std::to_string(flats[k].size()) + " flat curves, not one");
+      const std::vector<double>& half_widths = k < Z ? s.inner_half_width_m : s.outer_half_width_m;
+      const int loaded = k % Z < static_cast<int>(half_widths.size()) && half_widths[k % Z] > s.min_half_width_m;
+      const double b = b_of(half_widths, k % Z);
+      curves[loaded].push_back(flats[k].front());
+      b_low[loaded] = std::min(b_low[loaded], b), b_high[loaded] = std::max(b_high[loaded], b);
+    }
+    std::vector<double> thresholds;
+    for (const int loaded : {0, 1})
+      if (!curves[loaded].empty())
+        thresholds.push_back(refine_near(curves[loaded], loaded ? 0.5 * b_low[1] : 4.0 * b_low[0], 0.0,
+                                         20.0 * b_high[loaded] + s.size_m));
+    const int smallest = gmsh::model::mesh::field::add("Min");
+    gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", thresholds);
+    gmsh::model::mesh::field::setAsBackgroundMesh(smallest);
+  }
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
@@ -234,32 +323,48 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     // OpenCASCADE pads bounding boxes by its tolerance (~1e-7 m): compare with a fraction of the length.
     const double tol = 0.01 * s.length_m;
     int group = needle_surface;
+    const double centre[2] = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
     if (solid && z1 - z0 < tol)
       group = end_faces; // every outer face of constant z: the ends of needles, films, ring and shaft
     else if (solid && owner->second == shaft && (z1 < tol || z0 > s.length_m - tol))
       group = shaft_ends; // the shaft beyond the needles
+    else if (!film_bodies && owner->second != needles && raceway_under(centre, owner->second == shaft) != 0)
+      group = raceway_under(centre, owner->second == shaft); // the raceway under a film layer
     else if (owner->second == shaft)
       group = shaft_surface;
     else if (owner->second == outer_ring)
       group = reach < 0.5 * (ro + R) ? outer_raceway : outer_surface;
     else if (owner->second >= first_contact)
       group = contact_sides; // the films' short sides, in the oil
+    else if (!film_bodies && owner->second == needles && contact_of(centre) != 0)
+      group = contact_of(centre); // a needle's flat, facing a raceway across the film layer
     surfaces[group].push_back(tag);
   }
   for (const auto& [group, tags] : surfaces) {
     gmsh::model::addPhysicalGroup(dim - 1, tags, group);
-    gmsh::model::setPhysicalName(dim - 1, group, needle_section_surface_names()[group - 1]);
+    gmsh::model::setPhysicalName(dim - 1, group,
+                                 group >= first_contact + 2 * Z ? name_of_body(group - 2 * Z) + "_raceway"
+                                 : group >= first_contact       ? name_of_body(group)
+                                                                : needle_section_surface_names()[group - 1]);
   }
-  // Film sizes (for volumetric heat), from the geometry.
+  // Film sizes (for the heat densities), from the geometry: the bodies' volumes or the flats' areas.
   result.inner_contact_size.assign(Z, 0.0);
   result.outer_contact_size.assign(Z, 0.0);
-  for (const auto& [tag, phys] : body) {
-    if (phys < first_contact) continue;
+  const auto add_size = [&](int entity_dim, int tag, int phys) {
     double mass = 0.0;
-    occ::getMass(dim, tag, mass);
+    occ::getMass(entity_dim, tag, mass);
     const int k = phys - first_contact;
     (k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) += mass;
-  }
+  };
+  for (const auto& [tag, phys] : body)
+    if (phys >= first_contact) add_size(dim, tag, phys);
+  for (const auto& [group, tags] : surfaces)
+    if (group >= first_contact && group < first_contact + 2 * Z)
+      for (int tag : tags) add_size(dim - 1, tag, group);
+  if (!film_bodies)
+    for (int k = 0; k < 2 * Z; ++k)
+      if (!((k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) > 0.0))
+        throw ModelError("fem: the flat of contact " + std::to_string(k) + " was not found on the meshed section");
   result.nodes = mesh_and_write(dim, msh_path, "fem.size");
   result.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

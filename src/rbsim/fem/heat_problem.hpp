@@ -77,9 +77,21 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
+/// A thin layer that is not meshed - a contact's oil film - between a surface of the mesh (side a) and the nearby
+/// surface of another body (side b): each point x of side a couples to its closest point P(x) on side b through the
+/// layer's conductance, q_a = h (T_b(P(x)) - T_a(x)), and the heat released in the layer goes half to each side (the
+/// exact face fluxes of a uniformly heated slab; docs/theory/fem.md, "Contact layers").
+struct GapLayer {
+  std::string opposite;               ///< boundary name of side b
+  double conductance_W_per_m2K = 0.0; ///< h = k / t of the layer, > 0
+  double heat_W_per_m2 = 0.0;         ///< released in the layer, per area of side a
+  double max_gap_m = 0.0;             ///< a point of side a farther than this from side b is an error
+};
+
 struct Problem {
   std::map<std::string, Material> materials;           ///< by body name; every body needs one
   std::map<std::string, BoundaryCondition> boundaries; ///< by boundary name; absent: insulated
+  std::map<std::string, GapLayer> gaps; ///< by the boundary name of side a (which takes no boundary condition)
 };
 
 struct Options {
@@ -113,12 +125,15 @@ public:
 
   std::size_t dofs = 0, cells = 0;
   int linear_iterations = 0, picard_iterations = 0;
-  double heat_generated_W = 0.0;                    ///< volumetric sources
+  double heat_generated_W = 0.0;                    ///< volumetric sources and the gap layers' heat
   double heat_flux_in_W = 0.0;                      ///< through heat_flux boundaries
   std::map<std::string, double> boundary_outflow_W; ///< convection/radiation and fixed-temperature boundaries
   double heat_stored_W = 0.0;                       ///< transient: rate of heat stored over the last step
   double energy_imbalance_relative = 0.0;           ///< |in - out - stored| / the largest heat flow
   std::map<std::string, RangeStats> bodies, surfaces;
+  /// Per gap layer: the layer's own temperature (the uniformly heated slab between its two faces), min and max over
+  /// its thickness and side a, mean over both.
+  std::map<std::string, RangeStats> gap_layers;
   double setup_s = 0.0, assemble_s = 0.0, solve_s = 0.0;
 
   /// Temperature at a point of the domain (throws ModelError outside it).

@@ -33,6 +33,7 @@
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/errors.hpp"
+#include "rbsim/fem/gap_coupling.hpp"
 #include "rbsim/fem/mesh_impl.hpp"
 
 namespace rbsim::fem {
@@ -278,6 +279,12 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   constraints.close();
   DynamicSparsityPattern dsp(n);
   DoFTools::make_sparsity_pattern(data->dof, dsp, constraints, true);
+  // Side b's shape functions have kinks inside a face of side a (the meshes do not match): a Gauss rule iterated over
+  // 4 sub-intervals per direction integrates the coupling to ~1/16 of one rule's error.
+  const detail::GapCoupling gaps = detail::couple_gaps<dim>(
+      data->dof, *data->mapping, *data->fe, QIterated<dim - 1>(QGauss<1>(static_cast<unsigned>(o.degree + 1)), 4), mesh,
+      problem, axi);
+  for (const detail::GapPoint& p : gaps.points) constraints.add_entries_local_to_global(p.dofs, dsp, true);
   SparsityPattern pattern;
   pattern.copy_from(dsp);
   SparseMatrix<double> K, K_full;
@@ -320,6 +327,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   const unsigned per_cell = data->fe->n_dofs_per_cell();
   FullMatrix<double> Ke(per_cell, per_cell);
   Vector<double> Fe(per_cell);
+  FullMatrix<double> gap_Ke(2 * per_cell, 2 * per_cell);
+  Vector<double> gap_Fe(2 * per_cell);
   std::vector<types::global_dof_index> dofs(per_cell);
   std::vector<double> T_q(face_quad.size()), T_old_q(quad.size());
 
@@ -347,6 +356,11 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     }
     explicit operator bool() const { return p != nullptr; }
   } amg;
+  // Inexact Picard: while the field still moves by more than 1000 times the Picard tolerance, a step's CG only
+  // reduces its starting residual by `loose_reduction` (the boundary terms it solves for are still changing); the
+  // step that meets the tolerance is always one solved to the full relative_tolerance.
+  constexpr double loose_reduction = 1e-4;
+  double last_change_K = std::numeric_limits<double>::infinity();
   for (int it = 1;; ++it) {
     const auto t_assemble = std::chrono::steady_clock::now();
     K = 0.0;
@@ -401,8 +415,22 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       K_full.add(dofs, Ke);
       for (unsigned i = 0; i < per_cell; ++i) F_full(dofs[i]) += Fe(i);
     }
+    // Gap layers: h (T_a - T_b)(v_a - v_b) over side a, and half the layer's heat into each side.
+    for (const detail::GapPoint& p : gaps.points) {
+      const GapLayer& layer = *gaps.layers[p.layer];
+      const double hw = layer.conductance_W_per_m2K * p.weight, qw = 0.5 * layer.heat_W_per_m2 * p.weight;
+      for (unsigned i = 0; i < 2 * per_cell; ++i) {
+        const double si = i < per_cell ? p.shape[i] : -p.shape[i];
+        for (unsigned j = 0; j < 2 * per_cell; ++j) gap_Ke(i, j) = hw * si * (j < per_cell ? p.shape[j] : -p.shape[j]);
+        gap_Fe(i) = qw * p.shape[i];
+      }
+      constraints.distribute_local_to_global(gap_Ke, gap_Fe, p.dofs, K, F);
+      K_full.add(p.dofs, gap_Ke);
+      for (unsigned i = 0; i < 2 * per_cell; ++i) F_full(p.dofs[i]) += gap_Fe(i);
+    }
     assemble_s += seconds_since(t_assemble);
     const auto t_solve = std::chrono::steady_clock::now();
+    const bool loose = nonlinear && last_change_K > 1e3 * o.picard_tolerance_K;
     previous = data->T;
     Vector<double> x(n);
     x = data->T;
@@ -411,8 +439,14 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       lu.initialize(K);
       lu.vmult(x, F);
     } else {
-      SolverControl control(std::max<unsigned>(1000, static_cast<unsigned>(n)),
-                            std::max(o.relative_tolerance * F.l2_norm(), 1e-300));
+      double tolerance = std::max(o.relative_tolerance * F.l2_norm(), 1e-300);
+      if (loose) {
+        Vector<double> residual(n);
+        K.vmult(residual, x);
+        residual.sadd(-1.0, 1.0, F);
+        tolerance = std::max(tolerance, loose_reduction * residual.l2_norm());
+      }
+      SolverControl control(std::max<unsigned>(1000, static_cast<unsigned>(n)), tolerance);
       SolverCG<Vector<double>> cg(control);
       try {
         if (o.solver == Options::Solver::cg_amg) {
@@ -450,7 +484,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     if (!nonlinear) break;
     Vector<double> change(data->T);
     change -= previous;
-    if (change.linfty_norm() < o.picard_tolerance_K) break;
+    last_change_K = change.linfty_norm();
+    if (last_change_K < o.picard_tolerance_K && !loose) break;
     if (it >= o.max_picard) {
       std::ostringstream os;
       os << "fem: the temperature-dependent boundary conditions did not converge in " << it
@@ -523,6 +558,29 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       cell->face(f)->get_dof_indices(face_dofs);
       for (const auto k : face_dofs) extend(surface_range, id, data->T[k]);
     }
+  }
+  // The gap layers' heat, and their own temperature: across the layer (s from side a, 0..1) the uniformly heated
+  // slab T(s) = T_a + (T_b - T_a) s + q / (2 h) s (1 - s), whose mean is (T_a + T_b) / 2 + q / (12 h).
+  std::vector<RangeStats> layer_range(gaps.names.size(), RangeStats{1e300, -1e300, 0.0});
+  std::vector<double> layer_measure(gaps.names.size(), 0.0);
+  for (const detail::GapPoint& p : gaps.points) {
+    const GapLayer& layer = *gaps.layers[p.layer];
+    double Ta = 0.0, Tb = 0.0;
+    for (unsigned i = 0; i < per_cell; ++i)
+      Ta += p.shape[i] * data->T[p.dofs[i]], Tb += p.shape[per_cell + i] * data->T[p.dofs[per_cell + i]];
+    const double q = layer.heat_W_per_m2, bulge = q / (2.0 * layer.conductance_W_per_m2K);
+    const auto T_at = [&](double s) { return Ta + (Tb - Ta) * s + bulge * s * (1.0 - s); };
+    const double s_peak = bulge != 0.0 ? std::clamp(0.5 + (Tb - Ta) / (2.0 * bulge), 0.0, 1.0) : 0.0;
+    RangeStats& r = layer_range[p.layer];
+    r.min_K = std::min({r.min_K, Ta, Tb, T_at(s_peak)});
+    r.max_K = std::max({r.max_K, Ta, Tb, T_at(s_peak)});
+    r.mean_K += (0.5 * (Ta + Tb) + bulge / 6.0) * p.weight;
+    layer_measure[p.layer] += p.weight;
+    out.heat_generated_W += revolution * q * p.weight;
+  }
+  for (std::size_t k = 0; k < gaps.names.size(); ++k) {
+    layer_range[k].mean_K /= std::max(layer_measure[k], 1e-300);
+    out.gap_layers[gaps.names[k]] = layer_range[k];
   }
   for (const auto& [name, id] : mesh.body_ids()) {
     RangeStats s = body_range[id];

@@ -144,6 +144,7 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
     throw InputError(t.key_path("size"),
                      t.shown("size") + " must lie between 10 um and half the rolling element's diameter");
   if (!rig) {
+    f.film_model = t.choice("film_model", {"layer", "body"}, f.film_model);
     f.film_thickness_m = t.quantity_or("film_thickness", d::length, f.film_thickness_m);
     if (!(f.film_thickness_m >= 0.1e-6 && f.film_thickness_m <= 0.02 * bearing.element_diameter_m))
       throw InputError(t.key_path("film_thickness"),

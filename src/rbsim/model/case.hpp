@@ -151,17 +151,18 @@ struct FemRig {
 };
 
 struct FemCase {
-  std::string model = "section";  ///< "section": 2D cross-section (per metre of length); "solid": its 3D extrusion;
-                                  ///< "rig": axisymmetric bearing(s) + shaft + spacers + housing + base plate
-  double size_m = 0.4e-3;         ///< element size away from the contacts
-  double film_thickness_m = 2e-6; ///< modelled thickness of the contact film bodies
-  int layers = 16;                ///< solid: axial element layers
-  double ring_width_m = 0.0;      ///< solid: outer ring width (0: the needle length; P0: 6.9 mm)
-  double shaft_length_m = 0.0;    ///< solid: shaft length (0: the needle length; P0: 17.3 mm)
-  bool film = true;               ///< EHL film conductance (P0 eq. 21) in the contact films; false: perfect contact
-  int degree = 1;                 ///< Lagrange Q1 or Q2
-  bool vtu = true;                ///< write fem.vtu
-  int path_points = 60;           ///< shaft centre to outer surface, through the most loaded needle
+  std::string model = "section";    ///< "section": 2D cross-section (per metre of length); "solid": its 3D extrusion;
+                                    ///< "rig": axisymmetric bearing(s) + shaft + spacers + housing + base plate
+  double size_m = 0.4e-3;           ///< element size away from the contacts
+  double film_thickness_m = 2e-6;   ///< modelled thickness of the contact films
+  std::string film_model = "layer"; ///< "layer": a gap layer between the needle's flat and the raceway; "body": meshed
+  int layers = 16;                  ///< solid: axial element layers
+  double ring_width_m = 0.0;        ///< solid: outer ring width (0: the needle length; P0: 6.9 mm)
+  double shaft_length_m = 0.0;      ///< solid: shaft length (0: the needle length; P0: 17.3 mm)
+  bool film = true;                 ///< EHL film conductance (P0 eq. 21) in the contact films; false: perfect contact
+  int degree = 1;                   ///< Lagrange Q1 or Q2
+  bool vtu = true;                  ///< write fem.vtu
+  int path_points = 60;             ///< shaft centre to outer surface, through the most loaded needle
   std::map<std::string, FemBoundarySpec> boundaries; ///< by surface name; the models' defaults where absent
   std::vector<FemProbe> probes;
   FemRig rig;
