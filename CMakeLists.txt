@@ -155,7 +155,7 @@ target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::
 # the first FEM stage (app/fem_stage.hpp): deal.II pulls in ~200 shared libraries (0.5 s and 150 MB at start-up), which
 # no other run should pay. Only the fem sources see deal.II's headers (as system headers, slow to compile); the rest
 # of rbsim uses plain data (fem/heat_problem.hpp).
-set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp
+set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/gmsh_mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp
     src/rbsim/fem/rig_geometry.cpp)
 add_library(rbsim_fem SHARED ${RBSIM_FEM_SOURCES} src/rbsim/app/fem_run.cpp src/rbsim/app/fem_rig_run.cpp
             src/rbsim/app/fem_boundaries.cpp src/rbsim/app/fem_stage_entry.cpp)

@@ -91,9 +91,7 @@ int main(int argc, char** argv) {
       spec.inner_half_width_m.push_back(5e-5);
       spec.outer_half_width_m.push_back(5e-5);
     }
-    const std::string msh = std::string(argv[2]) + ".msh";
-    NeedleSection section = needle_bearing_section(spec, msh);
-    std::remove(msh.c_str());
+    NeedleSection section = needle_bearing_section(spec);
     mesh = std::move(section.mesh);
     pb.materials = {{"shaft", {46.0, 0.0, {}}}, {"needles", {46.0, 0.0, {}}}, {"outer_ring", {46.0, 0.0, {}}}};
     for (int j = 0; j < spec.needles; ++j)

@@ -282,8 +282,7 @@ TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
   spec.needles = 26;
   spec.inner_half_width_m.assign(26, 25e-6);
   spec.outer_half_width_m.assign(26, 28e-6);
-  const std::string path = testing::TempDir() + "/p0_section.msh";
-  const NeedleSection sec = needle_bearing_section(spec, path);
+  const NeedleSection sec = needle_bearing_section(spec);
   EXPECT_EQ(sec.mesh.body_ids().size(), 3u + 2u * 26u);
   for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface", "contact_sides"})
     EXPECT_EQ(sec.mesh.boundary_ids().count(b), 1u) << b;
@@ -437,7 +436,7 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
     spec.inner_half_width_m.push_back(j < 13 ? 25e-6 : 0.0);
     spec.outer_half_width_m.push_back(j < 13 ? 28e-6 : 0.0);
   }
-  const NeedleSection sec = needle_bearing_section(spec, testing::TempDir() + "/p0_section_layers.msh");
+  const NeedleSection sec = needle_bearing_section(spec);
   EXPECT_EQ(sec.mesh.body_ids().size(), 3u);
   EXPECT_EQ(sec.mesh.boundary_ids().count("contact_sides"), 0u);
   const double t = spec.film_thickness_m, ri = spec.shaft_radius_m, ro = spec.outer_raceway_radius_m;
@@ -481,7 +480,7 @@ TEST(Fem, RigModelOfTwoRingsMatchesTheSeriesResistance) {
   RigSpec spec;
   spec.size_m = 1e-3;
   spec.blocks = {{"inner", 0.01, 0.02, 0.0, 0.05, 0.0}, {"outer", 0.02, 0.04, 0.0, 0.05, 0.5e-3}};
-  const RigModel rig = axisymmetric_rig(spec, testing::TempDir() + "/rings.msh", "fem.rig");
+  const RigModel rig = axisymmetric_rig(spec, "fem.rig");
   for (const char* s : {"inner_bore", "inner_left", "inner_right", "outer_outer", "outer_left", "outer_right"})
     EXPECT_EQ(rig.mesh.boundary_ids().count(s), 1u) << s;
   EXPECT_EQ(rig.mesh.boundary_ids().count("inner_outer"), 0u); // the interface is not a surface
@@ -510,16 +509,15 @@ TEST(Fem, RigModelOfTwoRingsMatchesTheSeriesResistance) {
 TEST(Fem, RigModelRefusesOverlappingBlocksAndANegativeRadius) {
   RigSpec spec;
   spec.blocks = {{"a", 0.0, 0.02, 0.0, 0.01, 0.0}, {"b", 0.015, 0.03, 0.005, 0.02, 0.0}};
-  const std::string path = testing::TempDir() + "/bad.msh";
   try {
-    axisymmetric_rig(spec, path, "fem.rig");
+    axisymmetric_rig(spec, "fem.rig");
     ADD_FAILURE() << "overlap accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fem.rig"), std::string::npos) << e.what();
   }
   spec.blocks = {{"a", -0.01, 0.02, 0.0, 0.01, 0.0}};
-  EXPECT_THROW(axisymmetric_rig(spec, path, "fem.rig"), InputError);
+  EXPECT_THROW(axisymmetric_rig(spec, "fem.rig"), InputError);
 }
 
 // Transient: a small steel block (k large, Biot 2e-4) cooling by convection from 400 K to 300 K follows the lumped

@@ -2,7 +2,6 @@
 // FEM, coupled to the losses as P2 iterates.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "rbsim/app/fem_boundaries.hpp"
 #include "rbsim/app/fem_run.hpp"
@@ -165,8 +164,7 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
   run.heat_model = heat_model_name(c);
   RigLayout L;
   const fem::RigSpec spec = rig_blocks(c, &L);
-  fem::RigModel model =
-      with_temporary_mesh_file([&](const std::string& msh) { return fem::axisymmetric_rig(spec, msh, "fem.rig"); });
+  fem::RigModel model = fem::axisymmetric_rig(spec, "fem.rig");
   run.mesh_s = model.mesh_s;
   run.nodes = model.nodes;
   run.cells = model.mesh.cells();

@@ -1,11 +1,8 @@
 #include "rbsim/app/fem_run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <unistd.h>
 
 #include "rbsim/app/fem_boundaries.hpp"
 #include "rbsim/app/pipeline.hpp"
@@ -29,13 +26,6 @@ fem::BoundaryCondition convection(double h, double T_K) {
 }
 
 } // namespace
-
-std::string temporary_mesh_path() {
-  static std::atomic<unsigned> calls{0};
-  return (std::filesystem::temp_directory_path() /
-          ("rbsim_fem_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".msh"))
-      .string();
-}
 
 EnergyLedger fem_ledger(const fem::Solution& solution, double scale, const LossReport& losses,
                         std::map<std::string, double> heat_in_by_body_W) {
@@ -99,8 +89,7 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
     spec.outer_half_width_m.push_back(e.outer.loaded ? e.outer.half_width_m : 0.0);
     if (e.inner.load_N > ml.state.elements[most_loaded].inner.load_N) most_loaded = j;
   }
-  fem::NeedleSection section =
-      with_temporary_mesh_file([&](const std::string& msh) { return fem::needle_bearing_section(spec, msh); });
+  fem::NeedleSection section = fem::needle_bearing_section(spec);
   run.mesh_s = section.mesh_s;
   run.nodes = section.nodes;
   run.cells = section.mesh.cells();

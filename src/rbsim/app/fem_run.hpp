@@ -4,7 +4,6 @@
 // from the losses (or the averaged dynamics), oil and air convection from the correlation library with the settings of
 // the [thermal] bearing network.
 #include <array>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -66,21 +65,6 @@ void check_fem_case(const Case& c);
 /// loss model's total.
 EnergyLedger fem_ledger(const fem::Solution& solution, double scale, const LossReport& losses,
                         std::map<std::string, double> heat_in_by_body_W);
-
-/// A fresh path for a Gmsh file of this process (parallel sweeps must not share one).
-std::string temporary_mesh_path();
-
-/// `build(path)` with a fresh temporary Gmsh file path; the file is removed afterwards, also when `build` throws.
-template <class Build> auto with_temporary_mesh_file(Build&& build) {
-  struct Removed {
-    std::string path;
-    ~Removed() {
-      std::error_code ignored;
-      std::filesystem::remove(path, ignored);
-    }
-  } file{temporary_mesh_path()};
-  return build(file.path);
-}
 
 /// The field at each [fem.probes] point into `run` (InputError naming a probe outside the model).
 void read_probes(const Case& c, const fem::Solution& solution, FemRun& run);

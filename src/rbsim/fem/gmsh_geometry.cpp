@@ -32,8 +32,8 @@ enum SurfaceTag {
 
 namespace {
 
-/// Geometry, physical groups and mesh inside one Gmsh session; the file is then read by deal.II.
-NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_path) {
+/// Geometry, physical groups and mesh inside one Gmsh session, the mesh taken from memory.
+NeedleSection build_section(const NeedleSectionSpec& s) {
   const auto t0 = std::chrono::steady_clock::now();
   const double ri = s.shaft_radius_m, ro = s.outer_raceway_radius_m, R = s.outer_radius_m, D = s.needle_diameter_m;
   const int Z = s.needles;
@@ -365,7 +365,8 @@ NeedleSection build_section(const NeedleSectionSpec& s, const std::string& msh_p
     for (int k = 0; k < 2 * Z; ++k)
       if (!((k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) > 0.0))
         throw ModelError("fem: the flat of contact " + std::to_string(k) + " was not found on the meshed section");
-  result.nodes = mesh_and_write(dim, msh_path, "fem.size");
+  result.nodes = mesh_model(dim, "fem.size");
+  result.mesh = Mesh::from_gmsh_model(solid ? Geometry::solid : Geometry::planar);
   result.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -379,15 +380,14 @@ const std::vector<std::string>& needle_section_surface_names() {
   return names;
 }
 
-NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path) {
+NeedleSection needle_bearing_section(const NeedleSectionSpec& spec) {
   NeedleSection section;
   try {
     const std::scoped_lock gmsh_lock(fem_library_lock());
-    section = build_section(spec, msh_path);
+    section = build_section(spec);
   } catch (const std::string& gmsh_error) { // Gmsh reports its errors as strings
     throw ModelError("fem: Gmsh failed building the needle-bearing section: " + gmsh_error);
   }
-  section.mesh = Mesh::from_gmsh(msh_path, spec.length_m > 0.0 ? Geometry::solid : Geometry::planar);
   return section;
 }
 

@@ -51,8 +51,8 @@ struct NeedleSection {
 /// Every surface name a needle section or its 3D model can have (a given mesh has a subset).
 const std::vector<std::string>& needle_section_surface_names();
 
-/// Builds and meshes the section (quadrilaterals in 2D by recombination, hexahedra by extrusion in 3D), writing the
-/// Gmsh file to `msh_path` on the way. Throws InputError for inconsistent dimensions.
-NeedleSection needle_bearing_section(const NeedleSectionSpec& spec, const std::string& msh_path);
+/// Builds and meshes the section (quadrilaterals in 2D by recombination, hexahedra by extrusion in 3D), the mesh taken
+/// from Gmsh's memory. Throws InputError for inconsistent dimensions.
+NeedleSection needle_bearing_section(const NeedleSectionSpec& spec);
 
 } // namespace rbsim::fem

@@ -32,14 +32,13 @@ struct GmshSession {
 };
 
 /// Meshes the model in `dim` dimensions, refuses (InputError naming `size_key`) a mesh whose solve would not fit in
-/// memory, writes the file and returns the node count.
-inline std::size_t mesh_and_write(int dim, const std::string& msh_path, const std::string& size_key) {
+/// memory and returns the node count (the mesh is then taken from memory, Mesh::from_gmsh_model).
+inline std::size_t mesh_model(int dim, const std::string& size_key) {
   gmsh::model::mesh::generate(dim);
   std::vector<std::size_t> node_tags;
   std::vector<double> coords, parametric;
   gmsh::model::mesh::getNodes(node_tags, coords, parametric);
   check_memory(node_tags.size(), dim, 1, size_key);
-  gmsh::write(msh_path);
   return node_tags.size();
 }
 

@@ -57,6 +57,9 @@ public:
   /// Reads a Gmsh .msh file with physical groups: surfaces (2D) or volumes (3D) are the bodies, curves (2D) or
   /// surfaces (3D) the boundaries, by their physical names. Quadrilateral or hexahedral elements only.
   static Mesh from_gmsh(const std::string& path, Geometry g);
+  /// The meshed model of the current Gmsh session, taken from memory (no file): as from_gmsh. The caller holds
+  /// fem_library_lock() and the session (fem/gmsh_session.hpp).
+  static Mesh from_gmsh_model(Geometry g);
 
   void refine_globally(int times);
   /// Moves the cells whose centre satisfies `inside` into the body `name` (a new body, or an existing one).

@@ -1,5 +1,4 @@
 #include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/grid_in.h>
 
 #include <unistd.h>
 
@@ -84,37 +83,22 @@ Mesh Mesh::annulus(double ri, double ro, int around, int radial) {
 }
 
 Mesh Mesh::from_gmsh(const std::string& path, Geometry g) {
-  Mesh m;
-  m.impl_->geometry = g;
-  std::ifstream probe(path);
-  if (!probe) throw InputError("fem.mesh", "cannot read the mesh file " + path);
-  // Physical names -> ids (deal.II's reader takes the physical tags as material and boundary ids).
+  if (!std::ifstream(path)) throw InputError("fem.mesh", "cannot read the mesh file " + path);
   const std::scoped_lock gmsh_lock(fem_library_lock());
-  const int dim = g == Geometry::solid ? 3 : 2;
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::open(path);
-  for (int d : {dim, dim - 1}) {
-    gmsh::vectorpair groups;
-    gmsh::model::getPhysicalGroups(groups, d);
-    for (const auto& [gd, tag] : groups) {
-      std::string name;
-      gmsh::model::getPhysicalName(gd, tag, name);
-      if (name.empty()) name = "group_" + std::to_string(tag);
-      (d == dim ? m.impl_->body_ids : m.impl_->boundary_ids)[name] = tag;
-    }
+  try {
+    gmsh::open(path);
+    Mesh m = from_gmsh_model(g);
+    gmsh::finalize();
+    return m;
+  } catch (const std::string& gmsh_error) { // Gmsh reports its errors as strings
+    gmsh::finalize();
+    throw InputError("fem.mesh", "Gmsh cannot read " + path + ": " + gmsh_error);
+  } catch (...) {
+    gmsh::finalize();
+    throw;
   }
-  gmsh::finalize();
-  if (g == Geometry::solid) {
-    m.impl_->tria3 = std::make_unique<dealii::Triangulation<3>>();
-    dealii::GridIn<3> in(*m.impl_->tria3);
-    in.read_msh(path);
-  } else {
-    m.impl_->tria2 = std::make_unique<dealii::Triangulation<2>>();
-    dealii::GridIn<2> in(*m.impl_->tria2);
-    in.read_msh(path);
-  }
-  return m;
 }
 
 void Mesh::refine_globally(int times) {

@@ -31,7 +31,7 @@ void check_blocks(const RigSpec& s, const std::string& key) {
   }
 }
 
-RigModel build(const RigSpec& s, const std::string& msh_path) {
+RigModel build(const RigSpec& s) {
   const auto t0 = std::chrono::steady_clock::now();
   GmshSession session;
   gmsh::model::add("rig");
@@ -95,25 +95,23 @@ RigModel build(const RigSpec& s, const std::string& msh_path) {
     gmsh::model::setPhysicalName(1, phys++, name);
     model.surfaces.push_back(name);
   }
-  model.nodes = mesh_and_write(2, msh_path, "fem.size");
+  model.nodes = mesh_model(2, "fem.size");
+  model.mesh = Mesh::from_gmsh_model(Geometry::axisymmetric);
   model.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return model;
 }
 
 } // namespace
 
-RigModel axisymmetric_rig(const RigSpec& spec, const std::string& msh_path, const std::string& key) {
+RigModel axisymmetric_rig(const RigSpec& spec, const std::string& key) {
   check_blocks(spec, key);
   RigModel model;
   try {
     const std::scoped_lock gmsh_lock(fem_library_lock());
-    model = build(spec, msh_path);
+    model = build(spec);
   } catch (const std::string& gmsh_error) { // Gmsh reports its errors as strings
     throw ModelError("fem: Gmsh failed building the rig model: " + gmsh_error);
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  model.mesh = Mesh::from_gmsh(msh_path, Geometry::axisymmetric);
-  model.mesh_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return model;
 }
 

@@ -32,8 +32,8 @@ struct RigModel {
   double mesh_s = 0.0; ///< geometry and meshing wall time
 };
 
-/// Builds and meshes the model (quadrilaterals; x = r, y = z), writing the Gmsh file to `msh_path` on the way.
-/// Throws InputError (naming `key`) for a degenerate or overlapping block.
-RigModel axisymmetric_rig(const RigSpec& spec, const std::string& msh_path, const std::string& key);
+/// Builds and meshes the model (quadrilaterals; x = r, y = z), the mesh taken from Gmsh's memory. Throws InputError
+/// (naming `key`) for a degenerate or overlapping block.
+RigModel axisymmetric_rig(const RigSpec& spec, const std::string& key);
 
 } // namespace rbsim::fem
