@@ -4,7 +4,9 @@ the mesh, boundary conditions and rbsim's nodal temperatures, writes a CalculiX 
 CPS4 plane (unit thickness), CAX4 axisymmetric or C3D8 elements in a heat-transfer step; CalculiX 2.20 has no DC2D4 and reads numbers of at most 20 characters; *BOUNDARY, *FILM, *DFLUX), runs ccx, and compares the nodal
 temperatures: the largest difference must stay below 0.5 % of the temperature rise (max - min of the field).
 Problems: planar, axisymmetric, solid[:N] (box), needle[:LAYERS] (P0's full 3D bearing meshed by Gmsh; default 2
-layers, ~220 k nodes, ~50 s; needle:6 is the ~0.5 M-node comparison of docs/performance.md).
+layers, ~220 k nodes, ~50 s; needle:6 is the ~0.5 M-node comparison of docs/performance.md). For needle the same
+bearing and conditions with the films as gap layers (rbsim's default, issue 18; no CalculiX element for them) are
+solved as well and compared with the film bodies at the samples both write: within 0.5 % of the rise too.
 Usage: calculix_crosscheck.py FEM_CROSSCHECK_BINARY [problem ...]   (exit 1 on a failed comparison)
 """
 import json
@@ -90,6 +92,23 @@ def read_frd_temperatures(path):
     return T
 
 
+def compare_film_layers(binary, name, bodies, rise, t_ccx, tmp):
+    """The needle problem with gap-layer films against its film bodies at the shared samples (x, y, z, T)."""
+    variant = name.replace("needle", "needle-layers", 1)
+    out = os.path.join(tmp, f"{variant}.json")
+    t0 = time.perf_counter()
+    subprocess.run([binary, variant, out], check=True)
+    t_layers = time.perf_counter() - t0
+    d = json.load(open(out))
+    worst = max(abs(a[3] - b[3]) for a, b in zip(d["samples"], bodies["samples"]))
+    ok = len(d["samples"]) == len(bodies["samples"]) and worst <= 0.005 * rise
+    print(f"{variant}: {d['nodes']} nodes, max |T_layers - T_bodies| at {len(d['samples'])} samples = {worst:.3e} K "
+          f"({100 * worst / rise:.4f} % of the rise) {'ok' if ok else 'FAIL'}; rbsim {t_layers:.2f} s (whole "
+          f"program; solve_steady {d['timing_s']['solve_steady']:.2f} s, AMG-CG {d['cg_iterations']} iterations), "
+          f"{t_ccx / t_layers:.1f}x faster than ccx on the film bodies ({t_ccx:.2f} s)")
+    return ok
+
+
 def main():
     binary = sys.argv[1]
     problems = sys.argv[2:] or ["planar", "axisymmetric", "solid", "needle"]
@@ -127,6 +146,8 @@ def main():
                   f"setup {d['timing_s']['setup']:.2f}, assembly {d['timing_s']['assemble']:.2f}, AMG-CG "
                   f"{d['timing_s']['solve']:.2f} in {d['cg_iterations']} iterations), ccx {t_ccx:.2f} s; rbsim "
                   f"energy imbalance {d['energy_imbalance_relative']:.1e}")
+            if name.startswith("needle"):
+                failed |= not compare_film_layers(binary, name, d, rise, t_ccx, tmp)
     return 1 if failed else 0
 
 

@@ -269,10 +269,10 @@ TEST(Fem, RefusesAMeshThatWouldExceedMemory) {
   EXPECT_LT(estimated_memory_bytes(500000, 3, 1), 2e9);
 }
 
-// The Gmsh cross-section of P0's needle bearing: every needle and both contact films of each are named bodies, the
-// free surfaces named boundaries; the films have the contact width 2b and the modelled thickness t; heat put into
-// the films leaves through the convected surfaces (energy balance), and the films are the hottest bodies.
-TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
+namespace {
+
+/// P0's section (Table 1): shaft, pitch circle, 26 needles of 2 mm, the outer ring.
+NeedleSectionSpec p0_section_dimensions() {
   NeedleSectionSpec spec;
   spec.shaft_radius_m = 7.305e-3;
   spec.pitch_radius_m = 8.305e-3;
@@ -280,6 +280,16 @@ TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
   spec.outer_raceway_radius_m = 9.305e-3;
   spec.outer_radius_m = 12e-3;
   spec.needles = 26;
+  return spec;
+}
+
+} // namespace
+
+// The Gmsh cross-section of P0's needle bearing: every needle and both contact films of each are named bodies, the
+// free surfaces named boundaries; the films have the contact width 2b and the modelled thickness t; heat put into
+// the films leaves through the convected surfaces (energy balance), and the films are the hottest bodies.
+TEST(Fem, NeedleSectionNamesItsBodiesAndBalancesTheContactHeat) {
+  NeedleSectionSpec spec = p0_section_dimensions();
   spec.inner_half_width_m.assign(26, 25e-6);
   spec.outer_half_width_m.assign(26, 28e-6);
   const NeedleSection sec = needle_bearing_section(spec);
@@ -424,13 +434,7 @@ TEST(Fem, GapLayerBetweenTwoBlocksMatchesTheSlabSolution) {
 // "inner_contact_J_raceway", the raceway's radial projection of the flat (2 b r / (r + t)); with the gap layers the
 // contact heat is all in the field and leaves through the oil.
 TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
-  NeedleSectionSpec spec;
-  spec.shaft_radius_m = 7.305e-3;
-  spec.pitch_radius_m = 8.305e-3;
-  spec.needle_diameter_m = 2e-3;
-  spec.outer_raceway_radius_m = 9.305e-3;
-  spec.outer_radius_m = 12e-3;
-  spec.needles = 26;
+  NeedleSectionSpec spec = p0_section_dimensions();
   spec.film = ContactFilm::layer;
   for (int j = 0; j < 26; ++j) { // loaded on one side of the bearing, unloaded (the floor) on the other
     spec.inner_half_width_m.push_back(j < 13 ? 25e-6 : 0.0);
