@@ -361,30 +361,35 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   // step that meets the tolerance is always one solved to the full relative_tolerance.
   constexpr double loose_reduction = 1e-4;
   double last_change_K = std::numeric_limits<double>::infinity();
-  for (int it = 1;; ++it) {
-    const auto t_assemble = std::chrono::steady_clock::now();
-    K = 0.0;
-    K_full = 0.0;
-    F = 0.0;
-    F_full = 0.0;
+  // Assembly in two parts: the terms that do not depend on T (conduction, storage, sources, fluxes, constant h, the
+  // gap layers) once, and in each Picard step only the faces whose h depends on T or that radiate (`varying`), added
+  // to a copy of the first part - the same sums, without re-assembling the volume in every step.
+  const auto depends_on_T = [](const BoundaryCondition& bc) {
+    return bc.kind == BoundaryCondition::Kind::convection && (bc.h_of_T_K || bc.emissivity > 0.0);
+  };
+  const auto assemble = [&](bool varying, SparseMatrix<double>& A, SparseMatrix<double>& A_full, Vector<double>& b,
+                            Vector<double>& b_full) {
     for (const auto& cell : data->dof.active_cell_iterators()) {
       const Material& mat = *material_of.at(static_cast<int>(cell->material_id()));
-      fv.reinit(cell);
       Ke = 0.0;
       Fe = 0.0;
-      if (step != nullptr) fv.get_function_values(T_old, T_old_q);
-      const double storage = step != nullptr ? mat.heat_capacity_J_per_m3K / step->dt : 0.0;
-      for (unsigned q = 0; q < quad.size(); ++q) {
-        const Point x = to_point(fv.quadrature_point(q));
-        const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
-        const double source =
-            (mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3) + (step != nullptr ? storage * T_old_q[q] : 0.0);
-        for (unsigned i = 0; i < per_cell; ++i) {
-          for (unsigned j = 0; j < per_cell; ++j)
-            Ke(i, j) += (mat.conductivity_W_per_mK * (fv.shape_grad(i, q) * fv.shape_grad(j, q)) +
-                         storage * fv.shape_value(i, q) * fv.shape_value(j, q)) *
-                        w;
-          Fe(i) += source * fv.shape_value(i, q) * w;
+      bool touched = !varying;
+      if (!varying) {
+        fv.reinit(cell);
+        if (step != nullptr) fv.get_function_values(T_old, T_old_q);
+        const double storage = step != nullptr ? mat.heat_capacity_J_per_m3K / step->dt : 0.0;
+        for (unsigned q = 0; q < quad.size(); ++q) {
+          const Point x = to_point(fv.quadrature_point(q));
+          const double w = fv.JxW(q) * (axi ? x[0] : 1.0);
+          const double source =
+              (mat.heat_field ? mat.heat_field(x) : mat.heat_W_per_m3) + (step != nullptr ? storage * T_old_q[q] : 0.0);
+          for (unsigned i = 0; i < per_cell; ++i) {
+            for (unsigned j = 0; j < per_cell; ++j)
+              Ke(i, j) += (mat.conductivity_W_per_mK * (fv.shape_grad(i, q) * fv.shape_grad(j, q)) +
+                           storage * fv.shape_value(i, q) * fv.shape_value(j, q)) *
+                          w;
+            Fe(i) += source * fv.shape_value(i, q) * w;
+          }
         }
       }
       for (const auto f : cell->face_indices()) {
@@ -392,7 +397,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         const auto found = bc_of.find(static_cast<int>(cell->face(f)->boundary_id()));
         if (found == bc_of.end()) continue;
         const BoundaryCondition& bc = *found->second.second;
-        if (bc.kind == BoundaryCondition::Kind::temperature) continue;
+        if (bc.kind == BoundaryCondition::Kind::temperature || depends_on_T(bc) != varying) continue;
+        touched = true;
         ff.reinit(cell, f);
         if (bc.kind == BoundaryCondition::Kind::convection) ff.get_function_values(data->T, T_q);
         for (unsigned q = 0; q < face_quad.size(); ++q) {
@@ -410,11 +416,13 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
           }
         }
       }
+      if (!touched) continue;
       cell->get_dof_indices(dofs);
-      constraints.distribute_local_to_global(Ke, Fe, dofs, K, F);
-      K_full.add(dofs, Ke);
-      for (unsigned i = 0; i < per_cell; ++i) F_full(dofs[i]) += Fe(i);
+      constraints.distribute_local_to_global(Ke, Fe, dofs, A, b);
+      A_full.add(dofs, Ke);
+      for (unsigned i = 0; i < per_cell; ++i) b_full(dofs[i]) += Fe(i);
     }
+    if (varying) return;
     // Gap layers: h (T_a - T_b)(v_a - v_b) over side a, and half the layer's heat into each side.
     for (const detail::GapPoint& p : gaps.points) {
       const GapLayer& layer = *gaps.layers[p.layer];
@@ -424,9 +432,34 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         for (unsigned j = 0; j < 2 * per_cell; ++j) gap_Ke(i, j) = hw * si * (j < per_cell ? p.shape[j] : -p.shape[j]);
         gap_Fe(i) = qw * p.shape[i];
       }
-      constraints.distribute_local_to_global(gap_Ke, gap_Fe, p.dofs, K, F);
-      K_full.add(p.dofs, gap_Ke);
-      for (unsigned i = 0; i < 2 * per_cell; ++i) F_full(p.dofs[i]) += gap_Fe(i);
+      constraints.distribute_local_to_global(gap_Ke, gap_Fe, p.dofs, A, b);
+      A_full.add(p.dofs, gap_Ke);
+      for (unsigned i = 0; i < 2 * per_cell; ++i) b_full(p.dofs[i]) += gap_Fe(i);
+    }
+  };
+  SparseMatrix<double> K_fixed, K_fixed_full; // the first part (nonlinear problems only)
+  Vector<double> F_fixed, F_fixed_full;
+  {
+    const auto t_assemble = std::chrono::steady_clock::now();
+    if (nonlinear) {
+      K_fixed.reinit(pattern);
+      K_fixed_full.reinit(pattern);
+      F_fixed.reinit(n);
+      F_fixed_full.reinit(n);
+      assemble(false, K_fixed, K_fixed_full, F_fixed, F_fixed_full);
+    } else {
+      assemble(false, K, K_full, F, F_full);
+    }
+    assemble_s += seconds_since(t_assemble);
+  }
+  for (int it = 1;; ++it) {
+    const auto t_assemble = std::chrono::steady_clock::now();
+    if (nonlinear) {
+      K.copy_from(K_fixed);
+      K_full.copy_from(K_fixed_full);
+      F = F_fixed;
+      F_full = F_fixed_full;
+      assemble(true, K, K_full, F, F_full);
     }
     assemble_s += seconds_since(t_assemble);
     const auto t_solve = std::chrono::steady_clock::now();
