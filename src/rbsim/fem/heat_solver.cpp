@@ -332,17 +332,24 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   std::vector<types::global_dof_index> dofs(per_cell);
   std::vector<double> T_q(face_quad.size()), T_old_q(quad.size());
 
-  // h of a convection face at the previous iterate: h(T) or h, plus the linearised radiation.
-  const auto h_effective = [](const BoundaryCondition& bc, double T) {
-    double h = bc.h_of_T_K ? bc.h_of_T_K(T) : bc.heat_transfer_W_per_m2K;
-    if (bc.emissivity > 0.0) {
-      const double Ta = bc.temperature_K;
-      h += bc.emissivity * stefan_boltzmann * (T * T + Ta * Ta) * (T + Ta);
-    }
-    return h;
-  };
   const auto far_temperature = [](const BoundaryCondition& bc, const Point& p) {
     return bc.temperature_field ? bc.temperature_field(p) : bc.temperature_K;
+  };
+  // A convection face's outflow q(T) = h(T) (T - T_far) + eps sigma (T^4 - T_a^4) as slope T - rhs: exact for a
+  // constant h; otherwise Newton's linearisation at the iterate T_k, slope = q'(T_k) (h' by a central difference of
+  // 1 mK), rhs = q'(T_k) T_k - q(T_k) - or, where q' is not positive (an h falling fast with T), the secant h_eff.
+  struct Linearised {
+    double slope = 0.0, rhs = 0.0;
+  };
+  const auto linearised_outflow = [](const BoundaryCondition& bc, double T, double T_far) {
+    const double h = bc.h_of_T_K ? bc.h_of_T_K(T) : bc.heat_transfer_W_per_m2K;
+    if (!bc.h_of_T_K && !(bc.emissivity > 0.0)) return Linearised{h, h * T_far};
+    const double Ta = bc.temperature_K, es = bc.emissivity * stefan_boltzmann;
+    const double q = h * (T - T_far) + es * (T * T * T * T - Ta * Ta * Ta * Ta);
+    const double dh = bc.h_of_T_K ? (bc.h_of_T_K(T + 5e-4) - bc.h_of_T_K(T - 5e-4)) / 1e-3 : 0.0;
+    double slope = h + dh * (T - T_far) + 4.0 * es * T * T * T;
+    if (!(slope > 0.0)) slope = h + es * (T * T + Ta * Ta) * (T + Ta);
+    return Linearised{slope, slope * T - q};
   };
 
   Vector<double> previous(n);
@@ -408,10 +415,11 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
             const double qf = bc.heat_flux_field ? bc.heat_flux_field(x) : bc.heat_flux_W_per_m2;
             for (unsigned i = 0; i < per_cell; ++i) Fe(i) += qf * ff.shape_value(i, q) * w;
           } else {
-            const double h = h_effective(bc, T_q[q]), Tinf = far_temperature(bc, x);
+            const Linearised l = linearised_outflow(bc, T_q[q], far_temperature(bc, x));
             for (unsigned i = 0; i < per_cell; ++i) {
-              for (unsigned j = 0; j < per_cell; ++j) Ke(i, j) += h * ff.shape_value(i, q) * ff.shape_value(j, q) * w;
-              Fe(i) += h * Tinf * ff.shape_value(i, q) * w;
+              for (unsigned j = 0; j < per_cell; ++j)
+                Ke(i, j) += l.slope * ff.shape_value(i, q) * ff.shape_value(j, q) * w;
+              Fe(i) += l.rhs * ff.shape_value(i, q) * w;
             }
           }
         }
@@ -572,7 +580,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
       const int id = static_cast<int>(cell->face(f)->boundary_id());
       ff.reinit(cell, f);
       ff.get_function_values(data->T, T_q);
-      // The h of the last linear solve (its Picard iterate), so that the balance is the discrete one.
+      // The linearisation of the last linear solve (at its iterate), so that the balance is the discrete one.
       ff.get_function_values(previous, T_previous);
       const auto found = bc_of.find(id);
       for (unsigned q = 0; q < face_quad.size(); ++q) {
@@ -584,9 +592,10 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         const BoundaryCondition& bc = *found->second.second;
         if (bc.kind == BoundaryCondition::Kind::heat_flux)
           out.heat_flux_in_W += revolution * (bc.heat_flux_field ? bc.heat_flux_field(x) : bc.heat_flux_W_per_m2) * w;
-        else if (bc.kind == BoundaryCondition::Kind::convection)
-          out.boundary_outflow_W[found->second.first] +=
-              revolution * h_effective(bc, T_previous[q]) * (T_q[q] - far_temperature(bc, x)) * w;
+        else if (bc.kind == BoundaryCondition::Kind::convection) {
+          const Linearised l = linearised_outflow(bc, T_previous[q], far_temperature(bc, x));
+          out.boundary_outflow_W[found->second.first] += revolution * (l.slope * T_q[q] - l.rhs) * w;
+        }
       }
       cell->face(f)->get_dof_indices(face_dofs);
       for (const auto k : face_dofs) extend(surface_range, id, data->T[k]);
