@@ -177,7 +177,7 @@ TEST(Fem, ConvectedAnnulusMatchesTheClosedForm) {
   EXPECT_NEAR(s.surfaces.at("outer").mean_K, analytic(ro), 1e-4 * rise);
 }
 
-// A slab with a fixed temperature on one side and convection plus radiation on the other (Picard on the
+// A slab with a fixed temperature on one side and convection plus radiation on the other (Newton on the
 // linearised radiation): the surface temperature solves k (T_L - T_R) / L = h (T_R - T_a) + eps sigma (T_R^4 - T_a^4).
 TEST(Fem, RadiatingSlabMatchesItsScalarSolution) {
   const double L = 0.01, k = 20.0, h = 10.0, eps = 0.8, TL = 600.0, Ta = 300.0, sigma = 5.670374419e-8;

@@ -25,7 +25,7 @@ struct BoundaryCondition {
   double temperature_K = 293.15;          ///< temperature: the value; convection: the far-field temperature
   Field temperature_field;                ///< if set, replaces temperature_K (manufactured solutions)
   double heat_transfer_W_per_m2K = 0.0;   ///< convection: h
-  std::function<double(double)> h_of_T_K; ///< convection: h(surface temperature), iterated (Picard) if set
+  std::function<double(double)> h_of_T_K; ///< convection: h(surface temperature), iterated (Newton) if set
   double emissivity = 0.0;                ///< convection: grey-body radiation to temperature_K as well
   double heat_flux_W_per_m2 = 0.0;        ///< heat_flux: into the body
   Field heat_flux_field;                  ///< if set, replaces heat_flux_W_per_m2
@@ -101,7 +101,7 @@ struct Options {
   int degree = 1; ///< Lagrange elements Q1 or Q2
   enum class Solver { cg_ssor, cg_amg, direct } solver = Solver::cg_amg;
   double relative_tolerance = 1e-12; ///< CG: residual / right-hand side
-  int max_picard = 50;               ///< temperature-dependent h and radiation
+  int max_picard = 50;               ///< Newton steps for a temperature-dependent h and radiation (name kept)
   double picard_tolerance_K = 1e-6;
 };
 
@@ -158,13 +158,13 @@ public:
 /// rbsim holds this lock, so that parallel sweeps of FEM cases run their FEM stages one at a time.
 std::mutex& fem_library_lock();
 
-/// Steady conduction -div(k grad T) = q with the boundary conditions; Picard iterations when h depends on T or
+/// Steady conduction -div(k grad T) = q with the boundary conditions; Newton iterations when h depends on T or
 /// radiation is on. Throws InputError for a body without material or a boundary name the mesh lacks, SolverError if
-/// CG or the Picard iteration does not converge.
+/// CG or the Newton iteration does not converge.
 Solution solve_steady(const Mesh& mesh, const Problem& problem, const Options& options = {});
 
 /// Transient conduction rho c dT/dt = div(k grad T) + q from a uniform `initial_K`, by implicit (backward) Euler:
-/// `steps` steps of `step_s`, each the steady problem with the storage term rho c (T - T_old) / dt (Picard iterations
+/// `steps` steps of `step_s`, each the steady problem with the storage term rho c (T - T_old) / dt (Newton iterations
 /// within a step when h depends on T). Every body needs heat_capacity_J_per_m3K > 0. Returns the field after every
 /// `every`-th step and after the last (each refers to `mesh`); the energy balance of each includes the stored heat.
 std::vector<Solution> solve_transient(const Mesh& mesh, const Problem& problem, double initial_K, double step_s,

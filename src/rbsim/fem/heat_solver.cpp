@@ -1,6 +1,6 @@
 // Steady heat conduction with deal.II (docs/theory/fem.md): Lagrange elements of degree 1 or 2 on quadrilaterals or
 // hexahedra, planar, axisymmetric (weight r) or 3D; fixed-temperature, convection (with temperature-dependent h and
-// radiation, Picard), heat-flux and insulated boundaries; CG with SSOR or Trilinos ML AMG, or UMFPACK.
+// radiation, Newton), heat-flux and insulated boundaries; CG with SSOR or Trilinos ML AMG, or UMFPACK.
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -363,13 +363,13 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     }
     explicit operator bool() const { return p != nullptr; }
   } amg;
-  // Inexact Picard: while the field still moves by more than 1000 times the Picard tolerance, a step's CG only
-  // reduces its starting residual by `loose_reduction` (the boundary terms it solves for are still changing); the
-  // step that meets the tolerance is always one solved to the full relative_tolerance.
+  // Inexact steps: while the field still moves by more than 1000 times the step tolerance (picard_tolerance_K), a
+  // step's CG only reduces its starting residual by `loose_reduction` (the boundary terms it solves for are still
+  // changing); the step that meets the tolerance is always one solved to the full relative_tolerance.
   constexpr double loose_reduction = 1e-4;
   double last_change_K = std::numeric_limits<double>::infinity();
   // Assembly in two parts: the terms that do not depend on T (conduction, storage, sources, fluxes, constant h, the
-  // gap layers) once, and in each Picard step only the faces whose h depends on T or that radiate (`varying`), added
+  // gap layers) once, and in each Newton step only the faces whose h depends on T or that radiate (`varying`), added
   // to a copy of the first part - the same sums, without re-assembling the volume in every step.
   const auto depends_on_T = [](const BoundaryCondition& bc) {
     return bc.kind == BoundaryCondition::Kind::convection && (bc.h_of_T_K || bc.emissivity > 0.0);
@@ -493,7 +493,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
         if (o.solver == Options::Solver::cg_amg) {
           const std::scoped_lock mpi_lock(fem_library_lock());
           ensure_mpi();
-          // The hierarchy of the first Picard step preconditions the later ones: they change only the boundary
+          // The hierarchy of the first Newton step preconditions the later ones: they change only the boundary
           // terms, so it stays a good (and symmetric positive definite) preconditioner and its setup is paid once.
           if (!amg) {
             amg.p = std::make_unique<TrilinosWrappers::PreconditionAMG>();
@@ -530,7 +530,7 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
     if (it >= o.max_picard) {
       std::ostringstream os;
       os << "fem: the temperature-dependent boundary conditions did not converge in " << it
-         << " Picard iterations (last change " << change.linfty_norm() << " K)";
+         << " Newton iterations (last change " << change.linfty_norm() << " K)";
       throw SolverError(os.str());
     }
   }
