@@ -182,9 +182,10 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
       }
     }
   // Sizes at the contacts, growing to size_m over ~20 contact widths. Film bodies: the film thickness; film layers:
-  // half the narrowest loaded contact's half-width on both sides of the gap (4 elements across a contact), four
-  // times the floor at unloaded contacts (whose flat only carries the floor's oil conductance). Halving both moved
-  // the P0 section's temperatures by < 0.05 K (docs/theory/fem.md, "Contact layers").
+  // half the narrowest loaded contact's half-width on both sides of the gap (4 elements across a contact), the floor
+  // itself at unloaded contacts (2 across their 10 um flat, which at high speed carries a share of the oil's heat:
+  // 4 times the floor under-resolved the films' peak by 0.4 K at 300 N, 12 000 rpm). Halving both moved the P0
+  // section's field by < 0.05 K (docs/theory/fem.md, "Contact layers").
   const auto refine_near = [&](const std::vector<double>& curves, double size_min, double dist_min, double dist_max) {
     const int distance = gmsh::model::mesh::field::add("Distance");
     gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
@@ -225,8 +226,8 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     std::vector<double> thresholds;
     for (const int loaded : {0, 1})
       if (!curves[loaded].empty())
-        thresholds.push_back(refine_near(curves[loaded], loaded ? 0.5 * b_low[1] : 4.0 * b_low[0], 0.0,
-                                         20.0 * b_high[loaded] + s.size_m));
+        thresholds.push_back(
+            refine_near(curves[loaded], loaded ? 0.5 * b_low[1] : b_low[0], 0.0, 20.0 * b_high[loaded] + s.size_m));
     const int smallest = gmsh::model::mesh::field::add("Min");
     gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", thresholds);
     gmsh::model::mesh::field::setAsBackgroundMesh(smallest);
