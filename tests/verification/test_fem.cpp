@@ -283,6 +283,15 @@ NeedleSectionSpec p0_section_dimensions() {
   return spec;
 }
 
+/// Oil at 40 degC, h = 800 W/m^2 K, on the wetted surfaces of a section with film layers.
+void oil_on_the_film_layer_section(Problem& pb) {
+  BoundaryCondition oil;
+  oil.kind = BoundaryCondition::Kind::convection;
+  oil.heat_transfer_W_per_m2K = 800.0;
+  oil.temperature_K = 313.15;
+  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface"}) pb.boundaries[b] = oil;
+}
+
 } // namespace
 
 // The Gmsh cross-section of P0's needle bearing: every needle and both contact films of each are named bodies, the
@@ -463,11 +472,7 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
       pb.gaps[name] = {name + "_raceway", 0.5 / t, W / flat, 2.0 * t + b * b / (inner ? ri : ro)};
       heat += W;
     }
-  BoundaryCondition oil;
-  oil.kind = BoundaryCondition::Kind::convection;
-  oil.heat_transfer_W_per_m2K = 800.0;
-  oil.temperature_K = 313.15;
-  for (const char* b : {"shaft_surface", "needle_surface", "outer_raceway", "outer_surface"}) pb.boundaries[b] = oil;
+  oil_on_the_film_layer_section(pb);
   const Solution s = solve_steady(sec.mesh, pb);
   EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9);
   EXPECT_LT(s.energy_imbalance_relative, 1e-9);
@@ -475,6 +480,51 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
   EXPECT_GT(s.gap_layers.at("inner_contact_4").mean_K, s.surfaces.at("needle_surface").mean_K);
   EXPECT_GT(s.gap_layers.at("inner_contact_4").max_K, s.surfaces.at("inner_contact_4").mean_K);
   EXPECT_GT(s.bodies.at("needles").min_K, 313.15);
+}
+
+// The film-layer geometry over the contact widths a user's loads give: every needle a different half-width, from the
+// unloaded floor to 60 um (P0 at 9000 N: ~50 um), inner and outer different; every section meshes, every flat is
+// exactly 2 b, and the contact heat all reaches the field (the gap layers find their raceway strips), the ledger to
+// the CG tolerance (measured 1.1e-9 at 30 um). Known limit: from 100 um the loaded needles' surfaces fail to mesh in
+// Gmsh 4.8 ("only 2 nodes on the boundary"), a ModelError (docs/theory/fem.md, "Geometry").
+TEST(Fem, NeedleSectionWithFilmLayersMeshesEveryContactWidth) {
+  for (const double widest : {30e-6, 60e-6}) {
+    NeedleSectionSpec spec = p0_section_dimensions();
+    spec.film = ContactFilm::layer;
+    for (int j = 0; j < spec.needles; ++j) { // a load zone: widest at needle 0, unloaded beyond +-90 degrees
+      const double c = std::cos(2.0 * pi * j / spec.needles);
+      spec.inner_half_width_m.push_back(c > 0.0 ? widest * std::sqrt(c) : 0.0);
+      spec.outer_half_width_m.push_back(c > 0.0 ? 1.1 * widest * std::sqrt(c) : 0.0);
+    }
+    const NeedleSection sec = needle_bearing_section(spec);
+    Problem pb;
+    pb.materials["shaft"] = pb.materials["needles"] = pb.materials["outer_ring"] = {40.0, 0.0, {}};
+    double heat = 0.0;
+    for (int j = 0; j < spec.needles; ++j)
+      for (const bool inner : {true, false}) {
+        const std::string name = std::string(inner ? "inner_contact_" : "outer_contact_") + std::to_string(j);
+        const double flat = (inner ? sec.inner_contact_size : sec.outer_contact_size)[j];
+        const double b =
+            std::max(spec.min_half_width_m, (inner ? spec.inner_half_width_m : spec.outer_half_width_m)[j]);
+        EXPECT_NEAR(flat, 2.0 * b, 1e-9 * b) << name << " at widest " << widest;
+        const double t = spec.film_thickness_m, r = inner ? spec.shaft_radius_m : spec.outer_raceway_radius_m;
+        pb.gaps[name] = {name + "_raceway", 0.13 / t, 0.02 / flat, 2.0 * t + b * b / r};
+        heat += 0.02;
+      }
+    oil_on_the_film_layer_section(pb);
+    const Solution s = solve_steady(sec.mesh, pb);
+    EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9) << widest;
+    EXPECT_LT(s.energy_imbalance_relative, 1e-8) << widest;
+  }
+  // The known limit is an error, not a crash or a wrong field.
+  NeedleSectionSpec wide = p0_section_dimensions();
+  wide.film = ContactFilm::layer;
+  for (int j = 0; j < wide.needles; ++j) {
+    const double c = std::cos(2.0 * pi * j / wide.needles);
+    wide.inner_half_width_m.push_back(c > 0.0 ? 100e-6 * std::sqrt(c) : 0.0);
+    wide.outer_half_width_m.push_back(c > 0.0 ? 110e-6 * std::sqrt(c) : 0.0);
+  }
+  EXPECT_THROW(needle_bearing_section(wide), ModelError);
 }
 
 // The Gmsh-built axisymmetric rig model on two concentric rings (k 40 and 15 W/m K, r = 10-20-40 mm, 50 mm long):
