@@ -152,20 +152,21 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
   NeedleSection result;
   // Film layers: the needles' flats, told from their arcs by where their chord's middle lies - the film thickness
   // off the raceway, on the needle's axis (contact_of: the flat's physical tag, 0 for the arcs).
+  const double step = 2.0 * constants::pi / Z; // needle J at azimuth J step
+  const auto nearest_needle = [&](const double centre[2]) {
+    return static_cast<int>(std::lround(std::atan2(centre[1], centre[0]) / step) % Z + Z) % Z;
+  };
   const auto contact_of = [&](const double centre[2]) {
     const double radius = std::hypot(centre[0], centre[1]);
     const bool inner = std::abs(radius - (ri + t)) < 0.25 * t, outer = std::abs(radius - (ro - t)) < 0.25 * t;
     if (!inner && !outer) return 0;
-    const double step = 2.0 * constants::pi / Z, psi = std::atan2(centre[1], centre[0]);
-    const int j = static_cast<int>(std::lround(psi / step) % Z + Z) % Z;
-    return first_contact + (inner ? 0 : Z) + j;
+    return first_contact + (inner ? 0 : Z) + nearest_needle(centre);
   };
   // Film layers: the raceway under contact k, between two marks (0 elsewhere): its centre within the flat's angle.
   const auto raceway_under = [&](const double centre[2], bool inner) {
-    const double radius = inner ? ri : ro, step = 2.0 * constants::pi / Z, psi = std::atan2(centre[1], centre[0]);
-    if (std::hypot(centre[0], centre[1]) < 0.9 * radius) return 0;
-    const int j = static_cast<int>(std::lround(psi / step) % Z + Z) % Z;
-    const double off = std::remainder(psi - step * j, 2.0 * constants::pi);
+    if (std::hypot(centre[0], centre[1]) < 0.9 * (inner ? ri : ro)) return 0;
+    const int j = nearest_needle(centre);
+    const double off = std::remainder(std::atan2(centre[1], centre[0]) - step * j, 2.0 * constants::pi);
     const double b = b_of(inner ? s.inner_half_width_m : s.outer_half_width_m, j);
     return std::abs(off) < std::atan2(b, inner ? ri + t : ro - t) ? first_contact + 2 * Z + (inner ? 0 : Z) + j : 0;
   };

@@ -377,11 +377,11 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   const auto assemble = [&](bool varying, SparseMatrix<double>& A, SparseMatrix<double>& A_full, Vector<double>& b,
                             Vector<double>& b_full) {
     for (const auto& cell : data->dof.active_cell_iterators()) {
-      const Material& mat = *material_of.at(static_cast<int>(cell->material_id()));
       Ke = 0.0;
       Fe = 0.0;
       bool touched = !varying;
       if (!varying) {
+        const Material& mat = *material_of.at(static_cast<int>(cell->material_id()));
         fv.reinit(cell);
         if (step != nullptr) fv.get_function_values(T_old, T_old_q);
         const double storage = step != nullptr ? mat.heat_capacity_J_per_m3K / step->dt : 0.0;
