@@ -94,8 +94,7 @@ int main(int argc, char** argv) {
     spec.layers = colon != std::string::npos ? std::stoi(which.substr(colon + 1)) : 2;
     spec.film = layers ? ContactFilm::layer : ContactFilm::body;
     spec.size_m = 0.4e-3;
-    // Contact half-widths of P0's order (50 um; 0.1 mm trips a Gmsh 4.8 extrusion error, docs/theory/fem.md), heat in
-    // the contacts of the lower half.
+    // Contact half-widths of P0's order (50 um), heat in the contacts of the lower half.
     for (int j = 0; j < spec.needles; ++j) {
       spec.inner_half_width_m.push_back(5e-5);
       spec.outer_half_width_m.push_back(5e-5);
@@ -109,11 +108,9 @@ int main(int argc, char** argv) {
         // The film's conductance across 2 um (h ~ 5e4 W/m^2K) and 1 W in each of the loaded contacts.
         const std::string name = side + std::to_string(j);
         const bool loaded = std::sin(2.0 * 3.14159265358979 * j / spec.needles) < 0.0;
-        const bool inner = side[0] == 'i';
-        const double t = spec.film_thickness_m, r = inner ? spec.shaft_radius_m : spec.outer_raceway_radius_m;
-        const double flat = (inner ? section.inner_contact_size : section.outer_contact_size)[j]; // m^2
-        if (layers)
-          pb.gaps[name] = {name + "_raceway", 0.1 / t, loaded ? 1.0 / flat : 0.0, 2.0 * t + 2.5e-9 / r};
+        const double t = spec.film_thickness_m;
+        if (layers) // the flat t off the raceway everywhere, the heat over its meshed area
+          pb.gaps[name] = {name + "_raceway", 0.1 / t, loaded ? 1.0 / mesh.boundary_measure(name) : 0.0, 2.0 * t};
         else
           pb.materials[name] = {0.1, loaded ? 1.0 / mesh.body_measure(name) : 0.0, {}};
       }

@@ -452,7 +452,7 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
   const NeedleSection sec = needle_bearing_section(spec);
   EXPECT_EQ(sec.mesh.body_ids().size(), 3u);
   EXPECT_EQ(sec.mesh.boundary_ids().count("contact_sides"), 0u);
-  const double t = spec.film_thickness_m, ri = spec.shaft_radius_m, ro = spec.outer_raceway_radius_m;
+  const double t = spec.film_thickness_m;
   for (int j : {3, 20}) {
     const double bi = j < 13 ? 25e-6 : spec.min_half_width_m, bo = j < 13 ? 28e-6 : spec.min_half_width_m;
     EXPECT_NEAR(sec.inner_contact_size[j], 2.0 * bi, 1e-9 * bi) << j;
@@ -467,15 +467,25 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
   for (int j = 0; j < 26; ++j)
     for (const bool inner : {true, false}) {
       const std::string name = std::string(inner ? "inner_contact_" : "outer_contact_") + std::to_string(j);
-      const double W = 0.01 * (1 + j % 5), flat = (inner ? sec.inner_contact_size : sec.outer_contact_size)[j];
-      const double b = 0.5 * flat;
-      pb.gaps[name] = {name + "_raceway", 0.5 / t, W / flat, 2.0 * t + b * b / (inner ? ri : ro)};
+      // The heat over the flat as meshed (its faces are chords of the arc), the gap t everywhere.
+      const double W = 0.01 * (1 + j % 5);
+      pb.gaps[name] = {name + "_raceway", 0.5 / t, W / sec.mesh.boundary_measure(name), 2.0 * t};
       heat += W;
     }
   oil_on_the_film_layer_section(pb);
   const Solution s = solve_steady(sec.mesh, pb);
   EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9);
-  EXPECT_LT(s.energy_imbalance_relative, 1e-9);
+  // The ledger closes to the round-off of the oil's h T_oil terms (measured 1.08e-9 of the 1.52 W, unchanged with
+  // CG at 1e-15: ~1.6e-9 W against ~2.5e4 W of h T_oil A in the right-hand side). The same problem with the oil at
+  // 0 K is the field shifted by -T_oil and closes to 1e-14: no heat is lost.
+  EXPECT_LT(s.energy_imbalance_relative, 1e-8);
+  Problem cold = pb;
+  for (auto& [name, bc] : cold.boundaries) bc.temperature_K = 0.0;
+  const Solution s0 = solve_steady(sec.mesh, cold);
+  std::printf("ledger: %.3g with the oil at 313.15 K, %.3g at 0 K\n", s.energy_imbalance_relative,
+              s0.energy_imbalance_relative);
+  EXPECT_LT(s0.energy_imbalance_relative, 1e-12);
+  EXPECT_NEAR(s.bodies.at("needles").max_K - s0.bodies.at("needles").max_K, 313.15, 1e-8);
   // A heated contact is warmer than its needle's surface on average, and its layer peaks above its faces' mean.
   EXPECT_GT(s.gap_layers.at("inner_contact_4").mean_K, s.surfaces.at("needle_surface").mean_K);
   EXPECT_GT(s.gap_layers.at("inner_contact_4").max_K, s.surfaces.at("inner_contact_4").mean_K);
@@ -483,12 +493,12 @@ TEST(Fem, NeedleSectionWithFilmLayersNamesItsFlatsAndTheirRaceways) {
 }
 
 // The film-layer geometry over the contact widths a user's loads give: every needle a different half-width, from the
-// unloaded floor to 60 um (P0 at 9000 N: ~50 um), inner and outer different; every section meshes, every flat is
-// exactly 2 b, and the contact heat all reaches the field (the gap layers find their raceway strips), the ledger to
-// the CG tolerance (measured 1.1e-9 at 30 um). Known limit: from 100 um the loaded needles' surfaces fail to mesh in
-// Gmsh 4.8 ("only 2 nodes on the boundary"), a ModelError (docs/theory/fem.md, "Geometry").
+// unloaded floor to 440 um (P0 at 9000 N: ~50 um; the input's bound is a quarter of the needle diameter, 500 um),
+// inner and outer different; every section meshes (before the flats were arcs and the sides held to the needle's
+// half-size, 100 um failed in Gmsh: neighbouring needles overlapped), every flat is exactly 2 b, and the contact heat
+// all reaches the field (the gap layers find their raceway strips), the ledger to the CG tolerance.
 TEST(Fem, NeedleSectionWithFilmLayersMeshesEveryContactWidth) {
-  for (const double widest : {30e-6, 60e-6}) {
+  for (const double widest : {30e-6, 60e-6, 150e-6, 400e-6}) {
     NeedleSectionSpec spec = p0_section_dimensions();
     spec.film = ContactFilm::layer;
     for (int j = 0; j < spec.needles; ++j) { // a load zone: widest at needle 0, unloaded beyond +-90 degrees
@@ -507,8 +517,8 @@ TEST(Fem, NeedleSectionWithFilmLayersMeshesEveryContactWidth) {
         const double b =
             std::max(spec.min_half_width_m, (inner ? spec.inner_half_width_m : spec.outer_half_width_m)[j]);
         EXPECT_NEAR(flat, 2.0 * b, 1e-9 * b) << name << " at widest " << widest;
-        const double t = spec.film_thickness_m, r = inner ? spec.shaft_radius_m : spec.outer_raceway_radius_m;
-        pb.gaps[name] = {name + "_raceway", 0.13 / t, 0.02 / flat, 2.0 * t + b * b / r};
+        pb.gaps[name] = {name + "_raceway", 0.13 / spec.film_thickness_m, 0.02 / sec.mesh.boundary_measure(name),
+                         2.0 * spec.film_thickness_m};
         heat += 0.02;
       }
     oil_on_the_film_layer_section(pb);
@@ -516,15 +526,16 @@ TEST(Fem, NeedleSectionWithFilmLayersMeshesEveryContactWidth) {
     EXPECT_NEAR(s.heat_generated_W / heat, 1.0, 1e-9) << widest;
     EXPECT_LT(s.energy_imbalance_relative, 1e-8) << widest;
   }
-  // The known limit is an error, not a crash or a wrong field.
+  // Beyond the input's bound an InputError naming the key, not a Gmsh failure.
   NeedleSectionSpec wide = p0_section_dimensions();
   wide.film = ContactFilm::layer;
-  for (int j = 0; j < wide.needles; ++j) {
-    const double c = std::cos(2.0 * pi * j / wide.needles);
-    wide.inner_half_width_m.push_back(c > 0.0 ? 100e-6 * std::sqrt(c) : 0.0);
-    wide.outer_half_width_m.push_back(c > 0.0 ? 110e-6 * std::sqrt(c) : 0.0);
-  }
-  EXPECT_THROW(needle_bearing_section(wide), ModelError);
+  wide.inner_half_width_m.assign(wide.needles, 0.0);
+  wide.outer_half_width_m.assign(wide.needles, 0.0);
+  wide.outer_half_width_m[0] = 0.26 * wide.needle_diameter_m;
+  try {
+    (void)needle_bearing_section(wide);
+    ADD_FAILURE() << "a half-width over a quarter of the needle diameter was accepted";
+  } catch (const InputError& e) { EXPECT_EQ(e.key(), "fem.contact_width") << e.what(); }
 }
 
 // The Gmsh-built axisymmetric rig model on two concentric rings (k 40 and 15 W/m K, r = 10-20-40 mm, 50 mm long):

@@ -122,11 +122,9 @@ FemRun run_fem(const Case& c, const MechanicsAndLosses& ml) {
       if (spec.film == fem::ContactFilm::body) {
         pb.materials[name] = {k_film, W * per / section.mesh.body_measure(name), {}};
       } else {
-        // The flat faces the raceway across t (t plus the raceway's sag b^2 / 2r at the flat's ends).
-        const double flat = (inner ? section.inner_contact_size : section.outer_contact_size)[j]; // m or m^2
-        const double b = 0.5 * flat / (solid ? g.element_length_m : 1.0);
-        const double r = inner ? spec.shaft_radius_m : spec.outer_raceway_radius_m;
-        pb.gaps[name] = {name + "_raceway", k_film / t, W * per / flat, 2.0 * t + b * b / r};
+        // The flat faces the raceway across t everywhere (an arc concentric with it); twice t bounds the meshed
+        // faces' chord error. The heat spread over the flat as meshed, so that it all reaches the field.
+        pb.gaps[name] = {name + "_raceway", k_film / t, W * per / section.mesh.boundary_measure(name), 2.0 * t};
       }
       run.heat_W += W;
       run.energy.heat_in_by_body_W[inner ? "inner_contacts" : "outer_contacts"] += W;

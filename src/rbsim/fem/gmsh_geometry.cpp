@@ -3,6 +3,7 @@
 #include "rbsim/fem/gmsh_session.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -32,6 +33,34 @@ enum SurfaceTag {
 
 namespace {
 
+/// The point half-way along a curve's (across a face's) parametrisation: on the entity, unlike its bounding box's
+/// centre, which an arc's sag moves off it (by b^2 / 4r, a quarter of the film thickness from b ~ 120 um).
+std::array<double, 3> middle_of(int dim, int tag) {
+  std::vector<double> low, high, middle, xyz;
+  gmsh::model::getParametrizationBounds(dim, tag, low, high);
+  for (std::size_t k = 0; k < low.size(); ++k) middle.push_back(0.5 * (low[k] + high[k]));
+  gmsh::model::getValue(dim, tag, middle, xyz);
+  return {xyz.at(0), xyz.at(1), xyz.at(2)};
+}
+
+/// The centre (u, v) of the circle through the corners (x1, y1) of the inner flat and (x2, y2) of the outer one
+/// (needle frame: u radial, v tangential, y1, y2 < 0 on the needle's - side) whose extreme point on that side is
+/// v = -B: (x - u)^2 + (y - v)^2 = (v + B)^2 at both corners, a quadratic in u whose root between x1 and x2 is taken.
+std::pair<double, double> side_circle_centre(double x1, double y1, double x2, double y2, double B) {
+  const double q2 = y2 - y1, q1 = 2.0 * (x2 * (B + y1) - x1 * (B + y2));
+  const double q0 = (x1 * x1 + y1 * y1 - B * B) * (B + y2) - (x2 * x2 + y2 * y2 - B * B) * (B + y1);
+  double u = 0.0;
+  if (std::abs(q2) <= 1e-12 * std::abs(q1)) {
+    u = -q0 / q1; // equal corners: the centre on the needle's axis
+  } else {
+    const double root = std::sqrt(std::max(0.0, q1 * q1 - 4.0 * q2 * q0));
+    // The root of smaller magnitude, written without cancellation.
+    u = 2.0 * q0 / (-q1 - std::copysign(root, q1));
+  }
+  const double v = ((x1 - u) * (x1 - u) + y1 * y1 - B * B) / (2.0 * (B + y1));
+  return {u, v};
+}
+
 /// Geometry, physical groups and mesh inside one Gmsh session, the mesh taken from memory.
 NeedleSection build_section(const NeedleSectionSpec& s) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,18 +83,6 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
   const auto b_of = [&](const std::vector<double>& v, int j) {
     return std::max(s.min_half_width_m, j < static_cast<int>(v.size()) ? v[j] : 0.0);
   };
-  // Needle radius per needle: its two flats (half-widths b_i, b_o) sit the film thickness t off each raceway,
-  // sqrt(Rn^2 - b_i^2) + sqrt(Rn^2 - b_o^2) = ro - ri - 2t (this closes a radial clearance: docs/theory/fem.md).
-  const auto needle_radius = [&](double bi, double bo) {
-    double Rn = 0.5 * (ro - ri) - t;
-    for (int k = 0; k < 50; ++k) {
-      const double f = std::sqrt(Rn * Rn - bi * bi) + std::sqrt(Rn * Rn - bo * bo) - (ro - ri - 2.0 * t);
-      const double df = Rn / std::sqrt(Rn * Rn - bi * bi) + Rn / std::sqrt(Rn * Rn - bo * bo);
-      Rn -= f / df;
-      if (std::abs(f) < 1e-15) break;
-    }
-    return Rn;
-  };
   const int shaft_disk = occ::addDisk(0.0, 0.0, 0.0, ri, ri);
   const int ring_outer = occ::addDisk(0.0, 0.0, 0.0, R, R);
   const int ring_bore = occ::addDisk(0.0, 0.0, 0.0, ro, ro);
@@ -75,59 +92,56 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
   const int ring = out.at(0).second;
   const bool film_bodies = s.film == ContactFilm::body;
   gmsh::vectorpair tools, raceway_marks;
-  std::vector<int> needle_tag(Z), inner_film(Z), outer_film(Z);
   double b_min = 1e9, b_max = 0.0;
+  // Each needle's outline (docs/theory/fem.md, "Geometry"): two flats, arcs concentric with the raceways the film
+  // thickness t off them (a film of uniform thickness at any width: a straight flat's ends would come b^2 / 2r
+  // closer to the concave outer raceway and cross it from b ~ 190 um), joined by two circular sides that reach
+  // the needle's half-size B across the pitch circle and no further (a loaded needle does not swell into its
+  // neighbours: a circle through all four corners grew by (b_i^2 + b_o^2) / 4 Rn and overlapped them from ~95 um).
+  const double a_in = ri + t, a_out = ro - t; // the flats' radii
+  const double B = std::min(0.5 * (a_out - a_in), 0.5 * D);
+  const int axis = occ::addPoint(0.0, 0.0, 0.0);
+  const auto at = [](double radius, double angle) {
+    return occ::addPoint(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+  };
   for (int j = 0; j < Z; ++j) {
     const double psi = 2.0 * constants::pi * j / Z, c = std::cos(psi), sn = std::sin(psi);
     const double bi = b_of(s.inner_half_width_m, j), bo = b_of(s.outer_half_width_m, j);
     b_min = std::min({b_min, bi, bo}), b_max = std::max({b_max, bi, bo});
-    if (!(bi < 0.25 * D && bo < 0.25 * D)) throw InputError("fem.contact_width", "contact half-width too large");
-    const double Rn = needle_radius(bi, bo);
-    // Flats at sqrt(Rn^2 - b^2) from the needle centre, the inner one t above the shaft.
-    const double hi = std::sqrt(Rn * Rn - bi * bi), ho = std::sqrt(Rn * Rn - bo * bo);
-    const double d = ri + t + hi;
-    if (!film_bodies) {
-      // Film layers: the outline drawn - the flats of a lightly loaded contact are shallower (b^2 / 2 Rn) than the
-      // kernel's tolerance, too shallow to cut off the disk. u along the needle's axis, v across it.
-      const auto point = [&](double u, double v) { return occ::addPoint(u * c - v * sn, u * sn + v * c, 0.0); };
-      const int centre = point(d, 0.0);
-      const int in_minus = point(ri + t, -bi), in_plus = point(ri + t, bi);
-      const int out_plus = point(ro - t, bo), out_minus = point(ro - t, -bo);
-      // Counter-clockwise (a clockwise loop gives inverted cells).
-      const int loop =
-          occ::addCurveLoop({occ::addLine(in_plus, in_minus), occ::addCircleArc(in_minus, centre, out_minus),
-                             occ::addLine(out_minus, out_plus), occ::addCircleArc(out_plus, centre, in_plus)});
-      needle_tag[j] = occ::addPlaneSurface({loop});
-      tools.push_back({2, needle_tag[j]});
-      // The raceway under each flat (its radial projection) split off by points on the circles.
-      for (const auto& [radius, u, b] : {std::tuple{ri, ri + t, bi}, std::tuple{ro, ro - t, bo}})
-        for (const double side : {-1.0, 1.0}) {
-          const double phi = psi + side * std::atan2(b, u);
-          raceway_marks.push_back({0, occ::addPoint(radius * std::cos(phi), radius * std::sin(phi), 0.0)});
-        }
-      continue;
+    if (!(bi < 0.25 * D && bo < 0.25 * D)) {
+      std::ostringstream why;
+      why << "the contact half-width " << std::max(bi, bo) * 1e6 << " um of needle " << j
+          << " is over a quarter of the needle diameter (" << 0.25 * D * 1e6
+          << " um): a load beyond what the section's flattened needles represent";
+      throw InputError("fem.contact_width", why.str());
     }
-    const int disk = occ::addDisk(d * c, d * sn, 0.0, Rn, Rn);
-    // Caps beyond the flats, cut off the needle (rectangles in the needle's frame, rotated to psi).
-    const int cap_in = occ::addRectangle(d - Rn - 1e-3, -Rn, 0.0, 1e-3 + (Rn - hi), 2.0 * Rn);
-    const int cap_out = occ::addRectangle(d + ho, -Rn, 0.0, 1e-3 + (Rn - ho), 2.0 * Rn);
-    occ::rotate({{2, cap_in}, {2, cap_out}}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, psi);
-    occ::cut({{2, disk}}, {{2, cap_in}, {2, cap_out}}, out, map);
-    needle_tag[j] = out.at(0).second;
-    tools.push_back({2, needle_tag[j]});
-    // Films: from the flat into the raceway, trimmed by the raceway circle (exact conformity on both sides).
-    const double sag_i = bi * bi / ri, sag_o = bo * bo / ro;
-    const int fi = occ::addRectangle(ri - 2.0 * sag_i - 1e-7, -bi, 0.0, (d - hi) - (ri - 2.0 * sag_i - 1e-7), 2.0 * bi);
-    const int fo = occ::addRectangle(d + ho, -bo, 0.0, (ro + 2.0 * sag_o + 1e-7) - (d + ho), 2.0 * bo);
-    occ::rotate({{2, fi}, {2, fo}}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, psi);
-    const int shaft_copy = occ::addDisk(0.0, 0.0, 0.0, ri, ri);
-    occ::cut({{2, fi}}, {{2, shaft_copy}}, out, map);
-    inner_film[j] = out.at(0).second;
-    const int bore_copy = occ::addDisk(0.0, 0.0, 0.0, ro, ro);
-    occ::intersect({{2, fo}}, {{2, bore_copy}}, out, map);
-    outer_film[j] = out.at(0).second;
-    tools.push_back({2, inner_film[j]});
-    tools.push_back({2, outer_film[j]});
+    const double alpha = bi / a_in, beta = bo / a_out; // the flats' half-angles (arc half-lengths b)
+    const int in_minus = at(a_in, psi - alpha), in_plus = at(a_in, psi + alpha);
+    const int out_minus = at(a_out, psi - beta), out_plus = at(a_out, psi + beta);
+    // The sides' centres in the needle's frame (u radial from its centre, v tangential), mirrored for the + side.
+    const double u0 = 0.5 * (a_in + a_out);
+    const auto [uc, vc] = side_circle_centre(a_in * std::cos(alpha) - u0, -a_in * std::sin(alpha),
+                                             a_out * std::cos(beta) - u0, -a_out * std::sin(beta), B);
+    const auto point = [&](double u, double v) { return occ::addPoint(u * c - v * sn, u * sn + v * c, 0.0); };
+    // Counter-clockwise (a clockwise loop gives inverted cells).
+    const int loop = occ::addCurveLoop(
+        {occ::addCircleArc(in_plus, axis, in_minus), occ::addCircleArc(in_minus, point(u0 + uc, vc), out_minus),
+         occ::addCircleArc(out_minus, axis, out_plus), occ::addCircleArc(out_plus, point(u0 + uc, -vc), in_plus)});
+    tools.push_back({2, occ::addPlaneSurface({loop})});
+    if (film_bodies) {
+      // Films: the annular sectors between each flat and the raceway under it (exact conformity on both sides).
+      for (const auto& [r_flat, r_race, half_angle] : {std::tuple{a_in, ri, alpha}, std::tuple{a_out, ro, beta}}) {
+        const int f0 = at(r_flat, psi - half_angle), f1 = at(r_flat, psi + half_angle);
+        const int r0 = at(r_race, psi - half_angle), r1 = at(r_race, psi + half_angle);
+        const int film = occ::addCurveLoop({occ::addCircleArc(r0, axis, r1), occ::addLine(r1, f1),
+                                            occ::addCircleArc(f1, axis, f0), occ::addLine(f0, r0)});
+        tools.push_back({2, occ::addPlaneSurface({film})});
+      }
+    } else {
+      // Film layers: the raceway under each flat (its radial projection) split off by points on the circles.
+      for (const auto& [radius, half_angle] : {std::pair{ri, alpha}, std::pair{ro, beta}})
+        for (const double side : {-1.0, 1.0}) raceway_marks.push_back({0, at(radius, psi + side * half_angle)});
+    }
   }
   // Shared boundaries: one conforming mesh over all bodies.
   // The marks after the needles and films, so that the fragment map's pieces keep their indices.
@@ -150,8 +164,8 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     outer_films[j] = pieces(4 + 3 * j);
   }
   NeedleSection result;
-  // Film layers: the needles' flats, told from their arcs by where their chord's middle lies - the film thickness
-  // off the raceway, on the needle's axis (contact_of: the flat's physical tag, 0 for the arcs).
+  // Film layers: the needles' flats, told from their sides by where their middle lies - the film thickness off the
+  // raceway, on the needle's axis (contact_of: the flat's physical tag, 0 for the sides).
   const double step = 2.0 * constants::pi / Z; // needle J at azimuth J step
   const auto nearest_needle = [&](const double centre[2]) {
     return static_cast<int>(std::lround(std::atan2(centre[1], centre[0]) / step) % Z + Z) % Z;
@@ -175,12 +189,9 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     for (int tag : needle_surfaces) {
       gmsh::vectorpair boundary;
       gmsh::model::getBoundary({{2, tag}}, boundary, false, false, false);
-      for (const auto& [d, c] : boundary) {
-        double x0 = 0.0, y0 = 0.0, z0 = 0.0, x1 = 0.0, y1 = 0.0, z1 = 0.0;
-        gmsh::model::getBoundingBox(1, std::abs(c), x0, y0, z0, x1, y1, z1);
-        const double centre[2] = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
-        if (const int k = contact_of(centre); k != 0) flats[k - first_contact].push_back(std::abs(c));
-      }
+      for (const auto& [d, c] : boundary)
+        if (const int k = contact_of(middle_of(1, std::abs(c)).data()); k != 0)
+          flats[k - first_contact].push_back(std::abs(c));
     }
   // Sizes at the contacts, growing to size_m over ~20 contact widths. Film bodies: the film thickness; film layers:
   // half the narrowest loaded contact's half-width on both sides of the gap (4 elements across a contact), the floor
@@ -338,8 +349,8 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
       group = reach < 0.5 * (ro + R) ? outer_raceway : outer_surface;
     else if (owner->second >= first_contact)
       group = contact_sides; // the films' short sides, in the oil
-    else if (!film_bodies && owner->second == needles && contact_of(centre) != 0)
-      group = contact_of(centre); // a needle's flat, facing a raceway across the film layer
+    else if (!film_bodies && owner->second == needles && contact_of(middle_of(d, tag).data()) != 0)
+      group = contact_of(middle_of(d, tag).data()); // a needle's flat, facing a raceway across the film layer
     surfaces[group].push_back(tag);
   }
   for (const auto& [group, tags] : surfaces) {

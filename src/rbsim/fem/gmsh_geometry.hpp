@@ -17,9 +17,9 @@ enum class ContactFilm {
 };
 
 /// Cross-section of a full-complement needle (or roller) bearing: solid shaft, every needle, the outer ring. Each
-/// needle-raceway contact is a flat of the needle of the contact width 2b (from the mechanics) the film thickness off
-/// the raceway; the film between them - a gap layer or a thin body - carries the contact's heat and the oil film's
-/// conductance (docs/theory/fem.md, "Geometry").
+/// needle-raceway contact is a flat of the needle of the contact width 2b (from the mechanics), an arc concentric
+/// with the raceway the film thickness off it; the film between them - a gap layer or a thin body - carries the
+/// contact's heat and the oil film's conductance (docs/theory/fem.md, "Geometry").
 struct NeedleSectionSpec {
   double shaft_radius_m = 0.0, pitch_radius_m = 0.0, needle_diameter_m = 0.0;
   double outer_raceway_radius_m = 0.0, outer_radius_m = 0.0;
@@ -42,7 +42,8 @@ struct NeedleSectionSpec {
 /// (every face of constant z) and "shaft_ends" (the shaft's surface beyond the needles, if longer).
 struct NeedleSection {
   Mesh mesh;
-  /// Film bodies: their area (m^2, 2D) or volume (m^3, 3D); film layers: the flat's length (2D) or area (3D).
+  /// Film bodies: their area (m^2, 2D) or volume (m^3, 3D); film layers: the flat's length (2D) or area (3D), of the
+  /// geometry (heat densities use the meshed Mesh::body_measure / boundary_measure).
   std::vector<double> inner_contact_size, outer_contact_size;
   std::size_t nodes = 0;
   double mesh_s = 0.0; ///< geometry and meshing wall time

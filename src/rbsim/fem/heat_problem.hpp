@@ -72,6 +72,9 @@ public:
   /// Volume of a body as meshed (m^3; planar: area per metre of depth, m^2; axisymmetric: the solid of revolution),
   /// for heat densities that integrate exactly to the intended power.
   [[nodiscard]] double body_measure(const std::string& name) const;
+  /// Area of a boundary as meshed (m^2; planar: length per metre of depth, m; axisymmetric: the surface of
+  /// revolution), for fluxes that integrate exactly to the intended power on faces that only approximate a curve.
+  [[nodiscard]] double boundary_measure(const std::string& name) const;
 
   struct Impl;
   [[nodiscard]] Impl& impl() const { return *impl_; }

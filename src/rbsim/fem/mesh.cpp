@@ -171,6 +171,23 @@ double Mesh::body_measure(const std::string& name) const {
   return sum;
 }
 
+double Mesh::boundary_measure(const std::string& name) const {
+  const auto it = impl_->boundary_ids.find(name);
+  if (it == impl_->boundary_ids.end()) throw InputError("fem.boundaries", "the mesh has no boundary \"" + name + "\"");
+  double sum = 0.0;
+  const auto add = [&](auto& tria) {
+    for (const auto& cell : tria.active_cell_iterators())
+      for (const auto& face : cell->face_iterators())
+        if (face->at_boundary() && static_cast<int>(face->boundary_id()) == it->second)
+          // Pappus for the straight edges of an axisymmetric section: 2 pi times the edge's centroid radius.
+          sum += face->measure() *
+                 (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * face->center()[0] : 1.0);
+  };
+  if (impl_->tria2) add(*impl_->tria2);
+  if (impl_->tria3) add(*impl_->tria3);
+  return sum;
+}
+
 Geometry Mesh::geometry() const { return impl_->geometry; }
 int Mesh::dimension() const { return impl_->tria3 ? 3 : 2; }
 std::size_t Mesh::cells() const {
