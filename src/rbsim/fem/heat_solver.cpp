@@ -129,6 +129,11 @@ template <int dim> struct SolutionData : Solution::Impl {
     out.add_data_vector(celsius, "temperature_degC");
     out.add_data_vector(body, "body");
     out.build_patches(*mapping, static_cast<unsigned>(degree), dealii::DataOut<dim>::curved_inner_cells);
+    // zlib at its fastest level: deal.II 9.4's default is best_compression, which spent 10 % of the P0 3D case's
+    // run (2.8 of 27 s) in deflate for a file ~10 % smaller.
+    dealii::DataOutBase::VtkFlags flags;
+    flags.compression_level = dealii::DataOutBase::VtkFlags::best_speed;
+    out.set_flags(flags);
     std::ostringstream text;
     out.write_vtu(text);
     std::string vtu = text.str();

@@ -94,6 +94,26 @@ template <class T> struct BallEvaluation {
   int main_inner = 0;               ///< the inner contact with the largest approach (kinematics, friction)
 };
 
+/// The values of an evaluation with derivatives: the same operations on the values, so equal to the evaluation in
+/// double at the same point (the Newton's last evaluation serves as the ball's state, not a further one).
+template <class T> BallEvaluation<double> values_of(const BallEvaluation<T>& e) {
+  const auto contact = [](const Contact<T>& c) {
+    using numerics::value_of;
+    return Contact<double>{value_of(c.Q), value_of(c.n_xi), value_of(c.n_eta), value_of(c.delta), value_of(c.friction)};
+  };
+  BallEvaluation<double> v;
+  for (int k = 0; k < max_inner_centres; ++k) {
+    v.inner[k] = contact(e.inner[k]);
+    for (int a = 0; a < 2; ++a) v.ring[k][a] = numerics::value_of(e.ring[k][a]);
+  }
+  v.outer = contact(e.outer);
+  for (int a = 0; a < 2; ++a) v.g[a] = numerics::value_of(e.g[a]);
+  v.centrifugal = numerics::value_of(e.centrifugal);
+  v.gyroscopic_moment = numerics::value_of(e.gyroscopic_moment);
+  v.main_inner = e.main_inner;
+  return v;
+}
+
 /// Positions are offsets from the nominal ones (ball centre from (0, d_m/2), each groove centre from its place in
 /// the unloaded bearing): the contact distances are then differences of micrometre-sized numbers plus an exact
 /// constant, so the force balance resolves 1e-13 of the load instead of the round-off of a 0.07 m coordinate.
@@ -518,15 +538,25 @@ private:
   }
 
   /// Damped Newton on the ball centre with the exact 2x2 Jacobian. True when the net force is at its tolerance
-  /// (1e-13 of the load scale or of the ball's own forces) or at the round-off floor of the ball's forces.
+  /// (1e-13 of the load scale or of the ball's own forces) or at the round-off floor of the ball's forces; then
+  /// s.eval is the evaluation at the solution (with these speed terms).
   bool newton_ball(BallState& s, double speed_terms, int max_iterations) const {
+    BallEvaluation<numerics::Dual<2>> e;
+    const bool ok = newton_ball_iterations(s, speed_terms, max_iterations, e);
+    if (ok) s.eval = values_of(e);
+    return ok;
+  }
+
+  /// newton_ball's iterations; e ends as the evaluation at the last accepted centre.
+  bool newton_ball_iterations(BallState& s, double speed_terms, int max_iterations,
+                              BallEvaluation<numerics::Dual<2>>& e) const {
     using D2 = numerics::Dual<2>;
     D2 C_xi[max_inner_centres], C_eta[max_inner_centres];
     for (int k = 0; k < inner_count_; ++k) {
       C_xi[k] = numerics::constant<2>(s.C_xi[k]);
       C_eta[k] = numerics::constant<2>(s.C_eta[k]);
     }
-    BallEvaluation<D2> e, trial;
+    BallEvaluation<D2> trial;
     const auto at = [&](double x, double y, BallEvaluation<D2>& out) {
       evaluate(numerics::variable<2>(x, 0), numerics::variable<2>(y, 1), C_xi, C_eta, speed_terms, out);
     };
@@ -534,11 +564,16 @@ private:
     // A bound on the work of one solve, so that no input can make it run for minutes: ~10^7 ball evaluations
     // (a few seconds); the common case uses ~10^3-10^4.
     if ((evaluations_ += 1) > evaluation_budget) return false;
-    double norm = norm2(e.g);
+    double norm = norm2(e.g), previous_norm = std::numeric_limits<double>::infinity();
     const double max_step = 0.05 * g_.element_diameter_m;
     for (int it = 0; it <= max_iterations; ++it) {
       const double forces = ball_force_sum(e);
-      if (norm <= 1e-13 * std::max(force_scale_, forces)) return true;
+      const double scale = std::max(force_scale_, forces);
+      if (norm <= 1e-13 * scale) return true;
+      // In Newton's quadratic regime (the last step cut the residual by 1000 or more, to 1e-9 of the forces or less)
+      // the next step leaves a residual of ~(norm / previous)^2 norm, far below the tolerance: it is taken with the
+      // evaluation advanced along its derivatives instead of evaluated again (one ball evaluation in three or four).
+      if (norm <= 1e-9 * scale && norm <= 1e-3 * previous_norm && final_newton_step(s, e)) return true;
       // Out of iterations at the round-off floor of the ball's forces (a lightly loaded ball's approach is a small
       // difference of two groove distances, so the floor lies above 1e-13 of its forces): as with no decrease below.
       if (it == max_iterations) return norm <= 1e-12 * std::max(force_scale_, forces);
@@ -589,6 +624,7 @@ private:
           s.c_xi = x;
           s.c_eta = y;
           e = trial;
+          previous_norm = norm;
           norm = n2;
           accepted = true;
           break;
@@ -602,6 +638,28 @@ private:
       }
     }
     return false;
+  }
+
+  /// The Newton step from e's centre with e advanced to first order along it (every value v += dv/dc . step; the
+  /// error is second order in a step that is ~1e-9 of the ball's approach). False if the 2x2 Jacobian is singular.
+  static bool final_newton_step(BallState& s, BallEvaluation<numerics::Dual<2>>& e) {
+    Eigen::Matrix2d J;
+    J << e.g[0].derivatives().transpose(), e.g[1].derivatives().transpose();
+    if (!(std::abs(J.determinant()) > 1e-12 * J.squaredNorm())) return false;
+    const Eigen::Vector2d step = -J.partialPivLu().solve(Eigen::Vector2d(e.g[0].value(), e.g[1].value()));
+    if (!step.allFinite()) return false;
+    const auto advance = [&](numerics::Dual<2>& v) { v.value() += v.derivatives().dot(step); };
+    for (Contact<numerics::Dual<2>>* c : {&e.inner[0], &e.inner[1], &e.outer})
+      for (numerics::Dual<2>* v : {&c->Q, &c->n_xi, &c->n_eta, &c->delta, &c->friction}) advance(*v);
+    for (int a = 0; a < 2; ++a) {
+      advance(e.g[a]);
+      for (auto& ring : e.ring) advance(ring[a]);
+    }
+    advance(e.centrifugal);
+    advance(e.gyroscopic_moment);
+    s.c_xi += step[0];
+    s.c_eta += step[1];
+    return true;
   }
 
   [[nodiscard]] unsigned loaded_contacts(const BallEvaluation<double>& e) const {
@@ -638,8 +696,6 @@ private:
       from_prediction.c_xi = prediction->centre[0];
       from_prediction.c_eta = prediction->centre[1];
       if (newton_ball(from_prediction, 1.0, 60)) {
-        evaluate(from_prediction.c_xi, from_prediction.c_eta, from_prediction.C_xi, from_prediction.C_eta, 1.0,
-                 from_prediction.eval);
         if (loaded_contacts(from_prediction.eval) == prediction->loaded) {
           s = from_prediction;
           return true;
@@ -662,8 +718,7 @@ private:
       const int steps = speed ? 4 : 0;
       for (int i = 0; i <= steps; ++i) ok = newton_ball(s, steps == 0 ? 1.0 : static_cast<double>(i) / steps, 40);
     }
-    if (ok) evaluate(s.c_xi, s.c_eta, s.C_xi, s.C_eta, 1.0, s.eval);
-    return ok;
+    return ok; // s.eval from the last Newton, at the full speed terms (every path ends at 1)
   }
 
   const BearingGeometry& g_;
