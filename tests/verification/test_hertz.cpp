@@ -40,6 +40,33 @@ TEST(HertzPoint, ExactEllipticityInvertsTheCurvatureRatio) {
   }
 }
 
+// Over every ratio a user's geometry can give (1 + 1e-6 to 1e6: inside the tabulated start of the Newton, between
+// and at its nodes, and outside it), the ellipticity inverts the ratio (Carlson's integrals) and the
+// integrals returned with it (the last Newton iterate's, advanced along their derivatives) are those of that
+// ellipticity to round-off.
+TEST(HertzPoint, ExactEllipticityOverTheWholeRangeOfRatios) {
+  int checked = 0;
+  for (double x = std::log(1.0 + 1e-6); x < std::log(1e6); x += 0.0173) {
+    const double ratio = std::exp(x);
+    const HertzPointConstants c = hertz_point_constants(0.004, 0.004 * ratio, HertzMethod::exact);
+    const double k = c.ellipticity;
+    const double e = std::sqrt(1.0 - 1.0 / (k * k));
+    const double K = std::comp_ellint_1(e), E = std::comp_ellint_2(e);
+    // The ratio from Carlson's integrals at k: to 1e-12, or to its conditioning as e -> 1 (~1e-16 k^2: measured
+    // 1.3e-12 beyond ratios of 4700, k > 200); near ratio 1 it is 0/0.
+    if (ratio > 1.001) { EXPECT_NEAR((k * k * E - K) / (K - E) / ratio, 1.0, std::max(1e-12, 1e-16 * k * k)) << ratio; }
+    // Against the AGM at k (which agrees with Carlson's to ~1e-13, above): the advanced integrals to round-off. The
+    // reference itself loses digits as e -> 1 (1 - e^2 = 1/k^2 from e carries ~2e-16 k^2 relative error: 1.4e-13 at
+    // ratio 2000, k = 100); the step's second-order term is ~1e-18.
+    const numerics::CompleteEllipticIntegrals agm = numerics::complete_elliptic_integrals(e);
+    const double round_off = std::max(1e-14, 2e-16 * k * k);
+    EXPECT_NEAR(c.elliptic_first / agm.first, 1.0, round_off) << ratio;
+    EXPECT_NEAR(c.elliptic_second / agm.second, 1.0, round_off) << ratio;
+    ++checked;
+  }
+  EXPECT_GT(checked, 790);
+}
+
 // Hamrock & Brewe (1983) curve fits k = 1.0339 (Ry/Rx)^0.636, E = 1.0003 + 0.5968 Rx/Ry, F = 1.5277 + 0.6023 ln(Ry/Rx).
 // Their deviation from the exact values, measured here and independently with scipy (docs/theory/hertz.md), is below
 // 2.2 % (k), 0.15 % (E) and 0.4 % (F) over 2 <= Ry/Rx <= 40, the range of ball-raceway contacts; it grows to 3.4 % (k)

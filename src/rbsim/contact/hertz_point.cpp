@@ -1,6 +1,7 @@
 #include "rbsim/contact/hertz_point.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -19,29 +20,82 @@ double curvature_ratio_of(double k) {
   return (k * k * ce.second - ce.first) / (ce.first - ce.second);
 }
 
-/// Newton on u = ln k for curvature_ratio_of(e^u) = ratio from the Hamrock-Brewe estimate (within a few per cent),
-/// with the derivative from dK/de = E/(e(1-e^2)) - K/e, dE/de = (E-K)/e and de/dk = 1/(k^3 e): quadratic convergence,
-/// 4-5 evaluations of the integrals instead of the bracketed search's 10 (the elements' reports of every solve).
-/// Returns NaN if it does not converge (the caller falls back to the bracketed search).
-double ellipticity_by_newton(double ratio, double guess_u) {
+/// The curvature ratio at u = ln k and its derivative d ratio / du, with the integrals they came from, from
+/// dK/de = E/(e(1-e^2)) - K/e, dE/de = (E-K)/e and de/dk = 1/(k^3 e). NaN when k is within 1e-6 of 1 in e.
+struct RatioAt {
+  double ratio, slope, K, E, dK_du, dE_du;
+};
+RatioAt ratio_at(double u) {
+  const double k = std::exp(u), e = std::sqrt(1.0 - 1.0 / (k * k));
+  if (!(e > 1e-6)) return {std::nan(""), std::nan(""), 0.0, 0.0, 0.0, 0.0};
+  const numerics::CompleteEllipticIntegrals ce = numerics::complete_elliptic_integrals(e);
+  const double K = ce.first, E = ce.second;
+  const double de_dk = 1.0 / (k * k * k * e);
+  const double dK = (E / (e * (1.0 - e * e)) - K / e) * de_dk, dE = (E - K) / e * de_dk;
+  const double N = k * k * E - K, Dn = K - E;
+  const double dN = 2.0 * k * E + k * k * dE - dK, dDn = dK - dE;
+  return {N / Dn, k * (dN * Dn - N * dDn) / (Dn * Dn), K, E, k * dK, k * dE};
+}
+
+/// Starting values of u = ln k over x = ln(Ry/Rx) in [0.05, 12] (ratios 1.05 to 1.6e5): the exact solution and its
+/// slope du/dx at 120 nodes, interpolated by cubic Hermite polynomials (error ~1e-8), so that Newton needs two steps
+/// instead of the Hamrock-Brewe estimate's four or five. Built once, on first use, by that Newton.
+struct StartTable {
+  static constexpr double x_min = 0.05, x_max = 12.0;
+  static constexpr int intervals = 119;
+  std::array<double, intervals + 1> u{}, slope{};
+};
+
+struct EllipticitySolution {
+  double u, K, E; ///< NaN u: no convergence (the caller falls back to the bracketed search)
+};
+
+/// Newton on u = ln k for curvature_ratio_of(e^u) = ratio from guess_u: quadratic convergence. The integrals of the
+/// solution come from the last iterate advanced along their derivatives (the step is below 1e-9: error ~1e-18),
+/// not from a further evaluation.
+EllipticitySolution ellipticity_by_newton(double ratio, double guess_u) {
   double u = guess_u;
   for (int it = 0; it < 12; ++it) {
-    const double k = std::exp(u), e = std::sqrt(1.0 - 1.0 / (k * k));
-    if (!(e > 1e-6)) return std::nan("");
-    const numerics::CompleteEllipticIntegrals ce = numerics::complete_elliptic_integrals(e);
-    const double K = ce.first, E = ce.second;
-    const double de_dk = 1.0 / (k * k * k * e);
-    const double dK = (E / (e * (1.0 - e * e)) - K / e) * de_dk, dE = (E - K) / e * de_dk;
-    const double N = k * k * E - K, Dn = K - E;
-    const double dN = 2.0 * k * E + k * k * dE - dK, dDn = dK - dE;
-    const double f = N / Dn - ratio, df_du = k * (dN * Dn - N * dDn) / (Dn * Dn);
-    if (!(std::isfinite(f) && df_du > 0.0)) return std::nan("");
-    const double du = std::clamp(-f / df_du, -0.5, 0.5);
+    const RatioAt r = ratio_at(u);
+    const double f = r.ratio - ratio;
+    if (!(std::isfinite(f) && r.slope > 0.0)) break;
+    const double du = std::clamp(-f / r.slope, -0.5, 0.5);
     u += du;
     // Quadratic convergence: the error after a step of 1e-9 is ~1e-18.
-    if (std::abs(du) <= 1e-9 * std::max(1.0, std::abs(u))) return u;
+    if (std::abs(du) <= 1e-9 * std::max(1.0, std::abs(u))) return {u, r.K + r.dK_du * du, r.E + r.dE_du * du};
   }
-  return std::nan("");
+  return {std::nan(""), 0.0, 0.0};
+}
+
+double hamrock_brewe_u(double ratio) { return std::log(std::max(1.0 + 1e-9, 1.0339 * std::pow(ratio, 0.6360))); }
+
+const StartTable& start_table() {
+  static const StartTable table = [] {
+    StartTable t;
+    const double dx = (StartTable::x_max - StartTable::x_min) / StartTable::intervals;
+    for (int i = 0; i <= StartTable::intervals; ++i) {
+      const double ratio = std::exp(StartTable::x_min + dx * i);
+      const double u = ellipticity_by_newton(ratio, hamrock_brewe_u(ratio)).u;
+      t.u[i] = u;
+      t.slope[i] = ratio / ratio_at(u).slope; // du/dx = ratio / (d ratio / du)
+    }
+    return t;
+  }();
+  return table;
+}
+
+/// The start for Newton: the table's interpolant inside its range, Hamrock-Brewe outside (or if the table failed).
+double start_u(double ratio) {
+  const double x = std::log(ratio);
+  if (!(x > StartTable::x_min && x < StartTable::x_max)) return hamrock_brewe_u(ratio);
+  const StartTable& t = start_table();
+  const double h = (StartTable::x_max - StartTable::x_min) / StartTable::intervals;
+  const double s = (x - StartTable::x_min) / h;
+  const int i = std::min(static_cast<int>(s), StartTable::intervals - 1);
+  const double w = s - i, w2 = w * w, w3 = w2 * w;
+  const double guess = (2 * w3 - 3 * w2 + 1) * t.u[i] + (w3 - 2 * w2 + w) * h * t.slope[i] +
+                       (-2 * w3 + 3 * w2) * t.u[i + 1] + (w3 - w2) * h * t.slope[i + 1];
+  return std::isfinite(guess) ? guess : hamrock_brewe_u(ratio);
 }
 } // namespace
 
@@ -63,17 +117,15 @@ HertzPointConstants hertz_point_constants(double Rx, double Ry, HertzMethod meth
     c.elliptic_first = c.elliptic_second = constants::pi / 2.0;
     return c;
   }
-  // Solve curvature_ratio_of(k) = ratio for u = ln k; the map is monotonic. Newton from the Hamrock-Brewe estimate;
-  // if that fails (ratios within 1e-6 of 1), Illinois false position on a bracket around the estimate.
-  const double guess = std::log(std::max(1.0 + 1e-9, 1.0339 * std::pow(ratio, 0.6360)));
-  if (const double u = ellipticity_by_newton(ratio, guess); std::isfinite(u)) {
-    c.ellipticity = std::exp(u);
-    const numerics::CompleteEllipticIntegrals ce =
-        numerics::complete_elliptic_integrals(std::sqrt(1.0 - 1.0 / (c.ellipticity * c.ellipticity)));
-    c.elliptic_first = ce.first;
-    c.elliptic_second = ce.second;
+  // Solve curvature_ratio_of(k) = ratio for u = ln k; the map is monotonic. Newton from the tabulated start; if that
+  // fails (ratios within 1e-6 of 1), Illinois false position on a bracket around the Hamrock-Brewe estimate.
+  if (const EllipticitySolution n = ellipticity_by_newton(ratio, start_u(ratio)); std::isfinite(n.u)) {
+    c.ellipticity = std::exp(n.u);
+    c.elliptic_first = n.K;
+    c.elliptic_second = n.E;
     return c;
   }
+  const double guess = hamrock_brewe_u(ratio);
   double lo = std::max(1e-12, guess - 0.1), hi = guess + 0.1;
   const auto f = [&](double u) { return curvature_ratio_of(std::exp(u)) - ratio; };
   double flo = f(lo), fhi = f(hi);
