@@ -321,12 +321,14 @@ TEST(QuasiStaticMap, ZeroFailuresAtRandomOperatingPoints) {
   for (const std::string& f : t.failures) ADD_FAILURE() << f;
 }
 
-// Today's bound on the random map (measured 2026-12-16): at most 3 failures, none in a family with a preload or
-// rollers, none with a load above 1e-3 of the family's 4.2 GPa load except the one-ball deep-groove point.
+// Today's bound on the random map (measured 2026-12-18: 2 failures, the 15-degree counter-rotating point and the
+// one-ball deep-groove point; 3 from 2026-12-16 until the 40-degree point solved): at most 2 failures, none in a
+// family with a preload or rollers, none with a load above 1e-3 of the family's 4.2 GPa load except the one-ball
+// deep-groove point.
 TEST(QuasiStaticMap, RandomPointFailuresBounded) {
   const MapTotals t = run_random_maps();
   EXPECT_GE(t.solves, 5000);
-  EXPECT_LE(t.failed, 3);
+  EXPECT_LE(t.failed, 2);
   for (const std::string& f : t.failures) {
     EXPECT_EQ(f.find("preload"), std::string::npos) << f;
     EXPECT_EQ(f.find("interference"), std::string::npos) << f;

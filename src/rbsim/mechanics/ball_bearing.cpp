@@ -641,13 +641,19 @@ private:
   }
 
   /// The Newton step from e's centre with e advanced to first order along it (every value v += dv/dc . step; the
-  /// error is second order in a step that is ~1e-9 of the ball's approach). False if the 2x2 Jacobian is singular.
+  /// error is second order in a step that is ~1e-9 of the ball's approach). False if the 2x2 Jacobian is singular
+  /// or the step is not small against every contact's approach.
   static bool final_newton_step(BallState& s, BallEvaluation<numerics::Dual<2>>& e) {
     Eigen::Matrix2d J;
     J << e.g[0].derivatives().transpose(), e.g[1].derivatives().transpose();
     if (!(std::abs(J.determinant()) > 1e-12 * J.squaredNorm())) return false;
     const Eigen::Vector2d step = -J.partialPivLu().solve(Eigen::Vector2d(e.g[0].value(), e.g[1].value()));
     if (!step.allFinite()) return false;
+    // Only where every contact's approach moves by less than 1e-6 of itself: Q ~ delta^1.5 is then linear to 4e-13
+    // along the step, and no contact opens or closes within it (a lightly loaded ball's approach can be as small as
+    // the step; there the step is evaluated).
+    for (const Contact<numerics::Dual<2>>* c : {&e.inner[0], &e.inner[1], &e.outer})
+      if (std::abs(c->delta.derivatives().dot(step)) > 1e-6 * std::abs(c->delta.value())) return false;
     const auto advance = [&](numerics::Dual<2>& v) { v.value() += v.derivatives().dot(step); };
     for (Contact<numerics::Dual<2>>* c : {&e.inner[0], &e.inner[1], &e.outer})
       for (numerics::Dual<2>* v : {&c->Q, &c->n_xi, &c->n_eta, &c->delta, &c->friction}) advance(*v);
