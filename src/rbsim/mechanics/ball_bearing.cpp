@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #include "rbsim/core/autodiff.hpp"
@@ -95,14 +96,15 @@ template <class T> struct BallEvaluation {
 };
 
 /// The values of an evaluation with derivatives: the same operations on the values, so equal to the evaluation in
-/// double at the same point (the Newton's last evaluation serves as the ball's state, not a further one).
-template <class T> BallEvaluation<double> values_of(const BallEvaluation<T>& e) {
+/// double at the same point (the Newton's last evaluation serves as the ball's state, not a further one). Only the
+/// `inner_count` inner contacts evaluate() fills are read; the others stay zero.
+template <class T> BallEvaluation<double> values_of(const BallEvaluation<T>& e, int inner_count) {
   const auto contact = [](const Contact<T>& c) {
     using numerics::value_of;
     return Contact<double>{value_of(c.Q), value_of(c.n_xi), value_of(c.n_eta), value_of(c.delta), value_of(c.friction)};
   };
-  BallEvaluation<double> v;
-  for (int k = 0; k < max_inner_centres; ++k) {
+  BallEvaluation<double> v{};
+  for (int k = 0; k < inner_count; ++k) {
     v.inner[k] = contact(e.inner[k]);
     for (int a = 0; a < 2; ++a) v.ring[k][a] = numerics::value_of(e.ring[k][a]);
   }
@@ -543,7 +545,7 @@ private:
   bool newton_ball(BallState& s, double speed_terms, int max_iterations) const {
     BallEvaluation<numerics::Dual<2>> e;
     const bool ok = newton_ball_iterations(s, speed_terms, max_iterations, e);
-    if (ok) s.eval = values_of(e);
+    if (ok) s.eval = values_of(e, inner_count_);
     return ok;
   }
 
@@ -643,7 +645,7 @@ private:
   /// The Newton step from e's centre with e advanced to first order along it (every value v += dv/dc . step; the
   /// error is second order in a step that is ~1e-9 of the ball's approach). False if the 2x2 Jacobian is singular
   /// or the step is not small against every contact's approach.
-  static bool final_newton_step(BallState& s, BallEvaluation<numerics::Dual<2>>& e) {
+  bool final_newton_step(BallState& s, BallEvaluation<numerics::Dual<2>>& e) const {
     Eigen::Matrix2d J;
     J << e.g[0].derivatives().transpose(), e.g[1].derivatives().transpose();
     if (!(std::abs(J.determinant()) > 1e-12 * J.squaredNorm())) return false;
@@ -652,14 +654,19 @@ private:
     // Only where every contact's approach moves by less than 1e-6 of itself: Q ~ delta^1.5 is then linear to 4e-13
     // along the step, and no contact opens or closes within it (a lightly loaded ball's approach can be as small as
     // the step; there the step is evaluated).
-    for (const Contact<numerics::Dual<2>>* c : {&e.inner[0], &e.inner[1], &e.outer})
+    // The contacts evaluate() filled: the inner ones in use, and the outer.
+    std::array<Contact<numerics::Dual<2>>*, max_inner_centres + 1> contacts{};
+    for (int k = 0; k < inner_count_; ++k) contacts[k] = &e.inner[k];
+    contacts[inner_count_] = &e.outer;
+    const auto used = std::span(contacts.data(), static_cast<std::size_t>(inner_count_) + 1);
+    for (const Contact<numerics::Dual<2>>* c : used)
       if (std::abs(c->delta.derivatives().dot(step)) > 1e-6 * std::abs(c->delta.value())) return false;
     const auto advance = [&](numerics::Dual<2>& v) { v.value() += v.derivatives().dot(step); };
-    for (Contact<numerics::Dual<2>>* c : {&e.inner[0], &e.inner[1], &e.outer})
+    for (Contact<numerics::Dual<2>>* c : used)
       for (numerics::Dual<2>* v : {&c->Q, &c->n_xi, &c->n_eta, &c->delta, &c->friction}) advance(*v);
     for (int a = 0; a < 2; ++a) {
       advance(e.g[a]);
-      for (auto& ring : e.ring) advance(ring[a]);
+      for (int k = 0; k < inner_count_; ++k) advance(e.ring[k][a]);
     }
     advance(e.centrifugal);
     advance(e.gyroscopic_moment);
