@@ -175,6 +175,12 @@ TEST(Fem, ConvectedAnnulusMatchesTheClosedForm) {
   // Heat in = heat out: what the fixed inner surface supplies leaves by convection.
   EXPECT_LT(std::abs(s.boundary_outflow_W.at("outer") + s.boundary_outflow_W.at("inner")) / q, 1e-9);
   EXPECT_NEAR(s.surfaces.at("outer").mean_K, analytic(ro), 1e-4 * rise);
+  // Points in the bore and beyond the outer radius are not in the mesh: an error, after which the search (its cache
+  // and its hint) still finds the points that are.
+  EXPECT_THROW((void)s.at({0.5 * ri, 0.0, 0.0}), ModelError);
+  EXPECT_THROW((void)s.at({0.0, 1.5 * ro, 0.0}), ModelError);
+  const double mid = 0.5 * (ri + ro);
+  EXPECT_LT(std::abs(s.at({0.0, -mid, 0.0}) - analytic(mid)), 1e-4 * rise);
 }
 
 // A slab with a fixed temperature on one side and convection plus radiation on the other (Newton on the

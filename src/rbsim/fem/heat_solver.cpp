@@ -8,6 +8,8 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/precondition.h>
@@ -29,6 +31,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "rbsim/core/constants.hpp"
@@ -97,16 +101,35 @@ template <int dim> struct SolutionData : Solution::Impl {
   std::map<std::string, int> body_ids; ///< for the VTU's field data (ParaView shows the body a "body" value is)
   Geometry geometry = Geometry::planar;
 
+  /// The cell search's cache (vertex-to-cell map, R-tree of the vertices), built on the first point asked for, and
+  /// the last point's cell as the next one's hint: a path of points through a 300 000-node model costs milliseconds
+  /// instead of VectorTools::point_value's scan of every vertex and cell per point (~8 % of P0's 3D run).
+  mutable std::unique_ptr<dealii::GridTools::Cache<dim>> search;
+  mutable typename dealii::Triangulation<dim>::active_cell_iterator hint{};
+  mutable std::mutex search_lock;
+
   [[nodiscard]] double at(const Point& p) const override {
     dealii::Point<dim> q;
     for (int d = 0; d < dim; ++d) q[d] = p[d];
+    const std::scoped_lock lock(search_lock);
+    if (!search) search = std::make_unique<dealii::GridTools::Cache<dim>>(*tria, *mapping);
+    std::pair<typename dealii::Triangulation<dim>::active_cell_iterator, dealii::Point<dim>> found;
     try {
-      return dealii::VectorTools::point_value(*mapping, dof, T, q);
-    } catch (const std::exception&) {
+      found = dealii::GridTools::find_active_cell_around_point(*search, q, hint);
+    } catch (const std::exception&) { found.first = tria->end(); }
+    if (found.first == tria->end()) {
       std::ostringstream os;
       os << "fem: the point (" << p[0] << ", " << p[1] << ", " << p[2] << ") m is outside the mesh";
       throw ModelError(os.str());
     }
+    hint = found.first;
+    const typename dealii::DoFHandler<dim>::active_cell_iterator cell(tria, found.first->level(), found.first->index(),
+                                                                      &dof);
+    dealii::FEValues<dim> values(*mapping, *fe, dealii::Quadrature<dim>(found.second), dealii::update_values);
+    values.reinit(cell);
+    std::vector<double> v(1);
+    values.get_function_values(T, v);
+    return v[0];
   }
 
   [[nodiscard]] double l2_error(const Field& exact) const override {
