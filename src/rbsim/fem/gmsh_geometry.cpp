@@ -349,8 +349,9 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
       group = reach < 0.5 * (ro + R) ? outer_raceway : outer_surface;
     else if (owner->second >= first_contact)
       group = contact_sides; // the films' short sides, in the oil
-    else if (!film_bodies && owner->second == needles && contact_of(middle_of(d, tag).data()) != 0)
-      group = contact_of(middle_of(d, tag).data()); // a needle's flat, facing a raceway across the film layer
+    else if (const int flat = !film_bodies && owner->second == needles ? contact_of(middle_of(d, tag).data()) : 0;
+             flat != 0)
+      group = flat; // a needle's flat, facing a raceway across the film layer
     surfaces[group].push_back(tag);
   }
   for (const auto& [group, tags] : surfaces) {

@@ -155,37 +155,41 @@ template <class Cell> double revolved_volume(const Cell& cell) {
     return 2.0 * constants::pi * std::abs(moment) / 6.0;
   }
 }
+
+/// Sum of `term(cell)` over the active cells of whichever triangulation the mesh holds.
+template <class Term> double sum_over_cells(const Mesh::Impl& m, const Term& term) {
+  double sum = 0.0;
+  const auto add = [&](const auto& tria) {
+    for (const auto& cell : tria.active_cell_iterators()) sum += term(cell);
+  };
+  if (m.tria2) add(*m.tria2);
+  if (m.tria3) add(*m.tria3);
+  return sum;
+}
+
 } // namespace
 
 double Mesh::body_measure(const std::string& name) const {
   const auto it = impl_->body_ids.find(name);
   if (it == impl_->body_ids.end()) throw InputError("fem.bodies", "the mesh has no body \"" + name + "\"");
-  double sum = 0.0;
-  const auto add = [&](auto& tria) {
-    for (const auto& cell : tria.active_cell_iterators())
-      if (static_cast<int>(cell->material_id()) == it->second)
-        sum += impl_->geometry == Geometry::axisymmetric ? revolved_volume(cell) : cell->measure();
-  };
-  if (impl_->tria2) add(*impl_->tria2);
-  if (impl_->tria3) add(*impl_->tria3);
-  return sum;
+  return sum_over_cells(*impl_, [&](const auto& cell) {
+    if (static_cast<int>(cell->material_id()) != it->second) return 0.0;
+    return impl_->geometry == Geometry::axisymmetric ? revolved_volume(cell) : cell->measure();
+  });
 }
 
 double Mesh::boundary_measure(const std::string& name) const {
   const auto it = impl_->boundary_ids.find(name);
   if (it == impl_->boundary_ids.end()) throw InputError("fem.boundaries", "the mesh has no boundary \"" + name + "\"");
-  double sum = 0.0;
-  const auto add = [&](auto& tria) {
-    for (const auto& cell : tria.active_cell_iterators())
-      for (const auto& face : cell->face_iterators())
-        if (face->at_boundary() && static_cast<int>(face->boundary_id()) == it->second)
-          // Pappus for the straight edges of an axisymmetric section: 2 pi times the edge's centroid radius.
-          sum += face->measure() *
-                 (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * face->center()[0] : 1.0);
-  };
-  if (impl_->tria2) add(*impl_->tria2);
-  if (impl_->tria3) add(*impl_->tria3);
-  return sum;
+  return sum_over_cells(*impl_, [&](const auto& cell) {
+    double area = 0.0;
+    for (const auto& face : cell->face_iterators())
+      if (face->at_boundary() && static_cast<int>(face->boundary_id()) == it->second)
+        // Pappus for the straight edges of an axisymmetric section: 2 pi times the edge's centroid radius.
+        area += face->measure() *
+                (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * face->center()[0] : 1.0);
+    return area;
+  });
 }
 
 Geometry Mesh::geometry() const { return impl_->geometry; }
