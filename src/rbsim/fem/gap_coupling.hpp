@@ -2,6 +2,7 @@
 // The gap layers of a heat problem (heat_problem.hpp, GapLayer) on a deal.II mesh: every face quadrature point of a
 // layer's side a with its closest point on side b, found once per solve (docs/theory/fem.md, "Contact layers"). Only
 // the solver (heat_solver.cpp) includes it.
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
@@ -62,18 +63,29 @@ template <int dim> bool boxes_meet(const Face<dim>& a, const Face<dim>& b, doubl
   return true;
 }
 
-/// Closest point to x on face `f` of `cell`, as a unit-cell point: x taken to the unit cell, onto the face's
-/// reference plane and into its square (exact for affine cells; the layers are thin against the cells).
+template <int dim> bool box_holds(const Face<dim>& b, const dealii::Point<dim>& x, double margin) {
+  for (int d = 0; d < dim; ++d)
+    if (x[d] < b.low[d] - margin || x[d] > b.high[d] + margin) return false;
+  return true;
+}
+
+/// Closest points to the points x on face `f` of `cell`, as unit-cell points: each x taken to the unit cell, onto the
+/// face's reference plane and into its square (exact for affine cells; the layers are thin against the cells). All
+/// of one side-a face's points in one call: the mapping's batched inverse (vectorised Newton, no exception where it
+/// fails - a failed point has distance infinity; the one-point inverse threw, with a backtrace, where it failed).
 template <int dim>
-bool closest_on_face(const dealii::Mapping<dim>& mapping, const Face<dim>& f, const dealii::Point<dim>& x,
-                     dealii::Point<dim>& unit, double& distance) {
-  try {
-    unit = mapping.transform_real_to_unit_cell(f.cell, x);
-  } catch (const typename dealii::Mapping<dim>::ExcTransformationFailed&) { return false; }
-  for (int d = 0; d < dim; ++d) unit[d] = std::clamp(unit[d], 0.0, 1.0);
-  unit[f.number / 2] = static_cast<double>(f.number % 2);
-  distance = x.distance(mapping.transform_unit_to_real_cell(f.cell, unit));
-  return std::isfinite(distance);
+void closest_on_face(const dealii::Mapping<dim>& mapping, const Face<dim>& f, const std::vector<dealii::Point<dim>>& x,
+                     std::vector<dealii::Point<dim>>& unit, std::vector<double>& distance) {
+  unit.resize(x.size());
+  distance.assign(x.size(), std::numeric_limits<double>::infinity());
+  mapping.transform_points_real_to_unit_cell(f.cell, dealii::make_array_view(x), dealii::make_array_view(unit));
+  for (std::size_t q = 0; q < x.size(); ++q) {
+    if (!std::isfinite(unit[q][0])) continue;
+    for (int d = 0; d < dim; ++d) unit[q][d] = std::clamp(unit[q][d], 0.0, 1.0);
+    unit[q][f.number / 2] = static_cast<double>(f.number % 2);
+    const double r = x[q].distance(mapping.transform_unit_to_real_cell(f.cell, unit[q]));
+    if (std::isfinite(r)) distance[q] = r;
+  }
 }
 
 } // namespace gap
@@ -113,6 +125,10 @@ GapCoupling couple_gaps(const dealii::DoFHandler<dim>& dof, const dealii::Mappin
       mapping, fe, face_quad, dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
   const unsigned per_cell = fe.n_dofs_per_cell();
   std::vector<dealii::types::global_dof_index> dofs_a(per_cell), dofs_b(per_cell);
+  std::vector<dealii::Point<dim>> x, x_tried, unit, best_unit; // one side-a face's points, as above
+  std::vector<unsigned> tried;
+  std::vector<double> distance, best_distance;
+  std::vector<const gap::Face<dim>*> best;
   for (const auto& [name, layer] : problem.gaps) {
     const int index = static_cast<int>(out.names.size());
     out.names.push_back(name);
@@ -125,33 +141,42 @@ GapCoupling couple_gaps(const dealii::DoFHandler<dim>& dof, const dealii::Mappin
         if (gap::boxes_meet(a, b, layer.max_gap_m)) near.push_back(&b);
       values.reinit(a.cell, a.number);
       a.cell->get_dof_indices(dofs_a);
+      x = values.get_quadrature_points();
+      best.assign(x.size(), nullptr);
+      best_distance.assign(x.size(), std::numeric_limits<double>::infinity());
+      best_unit.resize(x.size());
+      // Each face of side b near a's face is tried for the points of a within max_gap of its bounding box only
+      // (a point farther from the box is farther than max_gap from the face).
+      for (const gap::Face<dim>* b : near) {
+        tried.clear(), x_tried.clear();
+        for (unsigned q = 0; q < x.size(); ++q)
+          if (gap::box_holds(*b, x[q], layer.max_gap_m)) tried.push_back(q), x_tried.push_back(x[q]);
+        if (tried.empty()) continue;
+        gap::closest_on_face(mapping, *b, x_tried, unit, distance);
+        for (std::size_t k = 0; k < tried.size(); ++k)
+          if (const unsigned q = tried[k]; distance[k] < best_distance[q])
+            best[q] = b, best_unit[q] = unit[k], best_distance[q] = distance[k];
+      }
       for (unsigned q = 0; q < face_quad.size(); ++q) {
-        const dealii::Point<dim>& x = values.quadrature_point(q);
-        const gap::Face<dim>* best = nullptr;
-        dealii::Point<dim> best_unit, unit;
-        double best_distance = std::numeric_limits<double>::infinity(), distance = 0.0;
-        for (const gap::Face<dim>* b : near)
-          if (gap::closest_on_face(mapping, *b, x, unit, distance) && distance < best_distance)
-            best = b, best_unit = unit, best_distance = distance;
-        if (best == nullptr || best_distance > layer.max_gap_m) {
+        if (best[q] == nullptr || best_distance[q] > layer.max_gap_m) {
           std::ostringstream os;
           os << "fem: gap layer \"" << name << "\": the point (";
-          for (int d = 0; d < dim; ++d) os << (d > 0 ? ", " : "") << x[d];
+          for (int d = 0; d < dim; ++d) os << (d > 0 ? ", " : "") << x[q][d];
           os << ") m of its side a is "
-             << (best == nullptr ? std::string("not near") : std::to_string(best_distance) + " m from") << " \""
+             << (best[q] == nullptr ? std::string("not near") : std::to_string(best_distance[q]) + " m from") << " \""
              << layer.opposite << "\" (max_gap " << layer.max_gap_m << " m)";
           throw ModelError(os.str());
         }
-        best->cell->get_dof_indices(dofs_b);
+        best[q]->cell->get_dof_indices(dofs_b);
         GapPoint p;
         p.layer = index;
-        p.weight = values.JxW(q) * (axisymmetric ? x[0] : 1.0);
+        p.weight = values.JxW(q) * (axisymmetric ? x[q][0] : 1.0);
         p.dofs = dofs_a;
         p.dofs.insert(p.dofs.end(), dofs_b.begin(), dofs_b.end());
         p.shape.resize(2 * per_cell);
         for (unsigned i = 0; i < per_cell; ++i) {
           p.shape[i] = values.shape_value(i, q);
-          p.shape[per_cell + i] = fe.shape_value(i, best_unit);
+          p.shape[per_cell + i] = fe.shape_value(i, best_unit[q]);
         }
         out.points.push_back(std::move(p));
       }
