@@ -156,7 +156,7 @@ target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::
 # no other run should pay. Only the fem sources see deal.II's headers (as system headers, slow to compile); the rest
 # of rbsim uses plain data (fem/heat_problem.hpp).
 set(RBSIM_FEM_SOURCES src/rbsim/fem/mesh.cpp src/rbsim/fem/gmsh_mesh.cpp src/rbsim/fem/heat_solver.cpp src/rbsim/fem/gmsh_geometry.cpp
-    src/rbsim/fem/rig_geometry.cpp)
+    src/rbsim/fem/rig_geometry.cpp src/rbsim/fem/mesh_extrusion.cpp)
 add_library(rbsim_fem SHARED ${RBSIM_FEM_SOURCES} src/rbsim/app/fem_run.cpp src/rbsim/app/fem_rig_run.cpp
             src/rbsim/app/fem_boundaries.cpp src/rbsim/app/fem_stage_entry.cpp)
 set_target_properties(rbsim_fem PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -544,6 +544,106 @@ TEST(Fem, NeedleSectionWithFilmLayersMeshesEveryContactWidth) {
   } catch (const InputError& e) { EXPECT_EQ(e.key(), "fem.contact_width") << e.what(); }
 }
 
+// Mesh::extruded on a two-body rectangle [0, 2] x [0, 1] ("ring" where x > 1) over 0 <= z <= 1 in 2 layers, the ring
+// 0.5 beyond both ends: the bodies' volumes and every surface's area follow from the section's (the ring's sides
+// beyond the ends, its exposed edge x = 1 among them, take the name the extrusion gives), and Q2 elements reproduce
+// the harmonic quadratic T = x^2 - z^2 + 3 y to round-off in both bodies (a patch test of the hexahedra and of the
+// faces and edges they share, the overhang's included).
+TEST(Fem, ExtrudedSectionKeepsItsSurfacesAndReproducesQuadratics) {
+  Mesh section = Mesh::rectangle(Geometry::planar, 0.0, 2.0, 0.0, 1.0, 4, 2);
+  section.assign_body("ring", [](const Point& c) { return c[0] > 1.0; });
+  Extrusion e;
+  e.length_m = 1.0;
+  e.layers = 2;
+  e.overhang_m["ring"] = 0.5;
+  e.added_boundaries = {{"end_faces", 10}, {"ring_beyond", 11}};
+  std::vector<std::string> asked;
+  e.beyond = [&](const std::string& body, const std::string& surface) {
+    asked.push_back(body + ":" + surface);
+    return std::string("ring_beyond");
+  };
+  const Mesh solid = Mesh::extruded(section, e);
+  EXPECT_EQ(solid.geometry(), Geometry::solid);
+  EXPECT_EQ(solid.cells(), 4u * 2u + 4u * 4u); // the body's 4 cells in 2 layers, the ring's in 4
+  // 3 vertices across y on each of 5 lines x = const: x = 0, 0.5 at the body's 3 levels, x = 1, 1.5, 2 at the ring's 5
+  EXPECT_EQ(solid.vertices(), 2u * 3u * 3u + 3u * 3u * 5u);
+  EXPECT_NEAR(solid.body_measure("body"), 1.0, 1e-14);
+  EXPECT_NEAR(solid.body_measure("ring"), 2.0, 1e-14);
+  EXPECT_NEAR(solid.boundary_measure("end_faces"), 4.0, 1e-14); // each column's two ends
+  EXPECT_NEAR(solid.boundary_measure("left"), 1.0, 1e-14);
+  EXPECT_NEAR(solid.boundary_measure("right"), 1.0, 1e-14); // within 0 <= z <= 1 only
+  EXPECT_NEAR(solid.boundary_measure("bottom"), 2.0, 1e-14);
+  EXPECT_NEAR(solid.boundary_measure("top"), 2.0, 1e-14);
+  // beyond: right 1 x 1, bottom and top 1 x 1 each, the body's edge x = 1 exposed 1 x 1
+  EXPECT_NEAR(solid.boundary_measure("ring_beyond"), 4.0, 1e-14);
+  EXPECT_NE(std::find(asked.begin(), asked.end(), "ring:"), asked.end()); // the exposed inner edge
+  EXPECT_NE(std::find(asked.begin(), asked.end(), "ring:right"), asked.end());
+  const Field exact = [](const Point& x) { return 300.0 + x[0] * x[0] - x[2] * x[2] + 3.0 * x[1]; };
+  Problem pb;
+  pb.materials["body"] = pb.materials["ring"] = {3.0, 0.0, {}};
+  BoundaryCondition fixed;
+  fixed.kind = BoundaryCondition::Kind::temperature;
+  fixed.temperature_field = exact;
+  for (const char* b : {"left", "right", "bottom", "top", "end_faces", "ring_beyond"}) pb.boundaries[b] = fixed;
+  Options o;
+  o.degree = 2;
+  const Solution s = solve_steady(solid, pb, o);
+  EXPECT_LT(s.l2_error(exact), 1e-10);
+  for (const Point& p : {Point{0.3, 0.4, 0.6}, Point{1.7, 0.2, -0.3}, Point{1.2, 0.9, 1.4}})
+    EXPECT_NEAR(s.at(p), exact(p), 1e-10);
+  // A body extended that the section lacks, and an extrusion without layers, are refused.
+  Extrusion bad = e;
+  bad.overhang_m["housing"] = 1.0;
+  EXPECT_THROW((void)Mesh::extruded(section, bad), ModelError);
+  bad = e;
+  bad.layers = 0;
+  EXPECT_THROW((void)Mesh::extruded(section, bad), InputError);
+}
+
+// P0's 3D needle bearing (film layers, shaft and ring longer than the needles): every surface of the solid is the
+// section's edge times its extent - the ring's outside over the ring's width (its strips beyond the needles in air,
+// not among the end faces), the shaft's sides beyond the needles "shaft_ends", the ring's bore beyond them in oil
+// ("outer_raceway"), the contacts' flats and raceways over the needle length - and the end faces are twice the
+// section's area.
+TEST(Fem, NeedleSolidSurfacesAreTheSectionsTimesTheirExtent) {
+  NeedleSectionSpec spec = p0_section_dimensions();
+  spec.film = ContactFilm::layer;
+  spec.inner_half_width_m.assign(spec.needles, 30e-6);
+  spec.outer_half_width_m.assign(spec.needles, 33e-6);
+  const NeedleSection flat = needle_bearing_section(spec);
+  spec.length_m = 6.8e-3;
+  spec.ring_length_m = 6.9e-3;
+  spec.shaft_length_m = 17.3e-3;
+  spec.layers = 2;
+  const NeedleSection solid = needle_bearing_section(spec);
+  const Mesh& a = flat.mesh;
+  const Mesh& m = solid.mesh;
+  const double L = spec.length_m, ring_over = 0.05e-3, shaft_over = 5.25e-3;
+  const auto expect = [](double got, double want, const char* what) { EXPECT_NEAR(got / want, 1.0, 1e-12) << what; };
+  double section_area = 0.0, shaft_edge = a.boundary_measure("shaft_surface"),
+         bore_edge = a.boundary_measure("outer_raceway");
+  for (const auto& [name, id] : a.body_ids()) section_area += a.body_measure(name);
+  for (int j = 0; j < spec.needles; ++j) {
+    const std::string k = std::to_string(j);
+    expect(m.boundary_measure("inner_contact_" + k), a.boundary_measure("inner_contact_" + k) * L, "flat");
+    expect(m.boundary_measure("outer_contact_" + k + "_raceway"),
+           a.boundary_measure("outer_contact_" + k + "_raceway") * L, "raceway strip");
+    shaft_edge += a.boundary_measure("inner_contact_" + k + "_raceway");
+    bore_edge += a.boundary_measure("outer_contact_" + k + "_raceway");
+  }
+  expect(m.boundary_measure("end_faces"), 2.0 * section_area, "end faces");
+  expect(m.boundary_measure("outer_surface"), a.boundary_measure("outer_surface") * (L + 2.0 * ring_over), "outside");
+  expect(m.boundary_measure("outer_raceway"), a.boundary_measure("outer_raceway") * L + bore_edge * 2.0 * ring_over,
+         "bore");
+  expect(m.boundary_measure("shaft_surface"), a.boundary_measure("shaft_surface") * L, "shaft in oil");
+  expect(m.boundary_measure("shaft_ends"), shaft_edge * 2.0 * shaft_over, "shaft in air");
+  expect(m.boundary_measure("needle_surface"), a.boundary_measure("needle_surface") * L, "needles' sides");
+  expect(m.body_measure("shaft"), a.body_measure("shaft") * (L + 2.0 * shaft_over), "shaft");
+  expect(m.body_measure("outer_ring"), a.body_measure("outer_ring") * (L + 2.0 * ring_over), "ring");
+  EXPECT_EQ(solid.nodes, m.vertices());
+  EXPECT_NEAR(solid.inner_contact_size[3] / (flat.inner_contact_size[3] * L), 1.0, 1e-12);
+}
+
 // The Gmsh-built axisymmetric rig model on two concentric rings (k 40 and 15 W/m K, r = 10-20-40 mm, 50 mm long):
 // fixed temperature at the bore, convection outside, insulated faces. Radial conduction in series,
 // Q = (T_b - T_inf) / (ln 2 / (2 pi k1 L) + ln 2 / (2 pi k2 L) + 1 / (h 2 pi r_o L)).

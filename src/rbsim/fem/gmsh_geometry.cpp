@@ -248,8 +248,7 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
 
-  const bool solid = s.length_m > 0.0;
-  // Body of each surface (and, in 3D, of the volume extruded from it).
+  // Body of each surface.
   std::map<int, int> body_of; // entity tag -> physical tag
   for (int tag : shaft_surfaces) body_of[tag] = shaft;
   for (int tag : ring_surfaces) body_of[tag] = outer_ring;
@@ -264,47 +263,8 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     auto [it, fresh] = body.try_emplace(tag, phys);
     if (!fresh && phys >= first_contact) it->second = phys;
   }
-  const int dim = solid ? 3 : 2;
-  if (solid) {
-    // One extrusion of all surfaces keeps the lateral faces of shared edges shared (a conforming hexahedral mesh);
-    // the volumes come out in the order of the input surfaces.
-    gmsh::vectorpair inputs, extruded;
-    std::vector<int> phys_of_input;
-    for (const auto& [surface, phys] : body) {
-      inputs.push_back({2, surface});
-      phys_of_input.push_back(phys);
-    }
-    occ::extrude(inputs, 0.0, 0.0, s.length_m, extruded, {s.layers}, {}, true);
-    occ::synchronize();
-    std::map<int, int> volume_body;
-    std::map<int, std::vector<std::pair<int, int>>> faces_of; // physical tag -> (bottom, top) faces
-    std::size_t k = 0;
-    for (std::size_t e = 1; e < extruded.size(); ++e)
-      if (extruded[e].first == 3 && k < phys_of_input.size()) {
-        faces_of[phys_of_input[k]].push_back({inputs[k].second, extruded[e - 1].second}); // top precedes volume
-        volume_body[extruded[e].second] = phys_of_input[k++];
-      }
-    if (k != phys_of_input.size()) throw ModelError("fem: the extrusion did not give one volume per surface");
-    // The shaft and the ring longer than the needles (P0 Table 1: ring 6.9 mm, shaft 17.3 mm against 6.8 mm
-    // needles): their end faces extruded outwards by the overhang, at the needles' layer thickness.
-    const auto extend = [&](int phys, double overhang) {
-      if (!(overhang > 0.0)) return;
-      const int n = std::max(1, static_cast<int>(std::lround(overhang / (s.length_m / s.layers))));
-      for (const double direction : {-1.0, 1.0}) {
-        gmsh::vectorpair ends, grown;
-        for (const auto& [bottom, top] : faces_of[phys]) ends.push_back({2, direction < 0.0 ? bottom : top});
-        occ::extrude(ends, 0.0, 0.0, direction * overhang, grown, {n}, {}, true);
-        for (const auto& [d, tag] : grown)
-          if (d == 3) volume_body[tag] = phys;
-      }
-    };
-    const double ring_overhang = 0.5 * (std::max(s.ring_length_m, s.length_m) - s.length_m);
-    const double shaft_overhang = 0.5 * (std::max(s.shaft_length_m, s.length_m) - s.length_m);
-    extend(outer_ring, ring_overhang);
-    extend(shaft, shaft_overhang);
-    occ::synchronize();
-    body = volume_body;
-  }
+  // The geometry and its mesh are the section's; a 3D model is that mesh extruded (Mesh::extruded) below.
+  constexpr int dim = 2;
   std::map<int, std::vector<int>> groups;
   for (const auto& [tag, phys] : body) groups[phys].push_back(tag);
   const auto name_of_body = [&](int phys) {
@@ -318,7 +278,7 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     gmsh::model::addPhysicalGroup(dim, tags, phys);
     gmsh::model::setPhysicalName(dim, phys, name_of_body(phys));
   }
-  // External surfaces by their body and radius (3D: the end faces by z).
+  // External surfaces by their body and radius.
   std::map<int, std::vector<int>> surfaces;
   gmsh::vectorpair boundary_entities;
   gmsh::model::getEntities(boundary_entities, dim - 1);
@@ -333,15 +293,9 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     double x0 = 0.0, y0 = 0.0, z0 = 0.0, x1 = 0.0, y1 = 0.0, z1 = 0.0;
     gmsh::model::getBoundingBox(d, tag, x0, y0, z0, x1, y1, z1);
     const double reach = std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1)});
-    // OpenCASCADE pads bounding boxes by its tolerance (~1e-7 m): compare with a fraction of the length.
-    const double tol = 0.01 * s.length_m;
     int group = needle_surface;
     const double centre[2] = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
-    if (solid && z1 - z0 < tol)
-      group = end_faces; // every outer face of constant z: the ends of needles, films, ring and shaft
-    else if (solid && owner->second == shaft && (z1 < tol || z0 > s.length_m - tol))
-      group = shaft_ends; // the shaft beyond the needles
-    else if (!film_bodies && owner->second != needles && raceway_under(centre, owner->second == shaft) != 0)
+    if (!film_bodies && owner->second != needles && raceway_under(centre, owner->second == shaft) != 0)
       group = raceway_under(centre, owner->second == shaft); // the raceway under a film layer
     else if (owner->second == shaft)
       group = shaft_surface;
@@ -361,12 +315,14 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
                                  : group >= first_contact       ? name_of_body(group)
                                                                 : needle_section_surface_names()[group - 1]);
   }
-  // Film sizes (for the heat densities), from the geometry: the bodies' volumes or the flats' areas.
+  // Film sizes (for the heat densities), from the geometry: the bodies' areas or the flats' lengths in the section,
+  // times the needle length in 3D (volumes, areas).
   result.inner_contact_size.assign(Z, 0.0);
   result.outer_contact_size.assign(Z, 0.0);
   const auto add_size = [&](int entity_dim, int tag, int phys) {
     double mass = 0.0;
     occ::getMass(entity_dim, tag, mass);
+    if (s.length_m > 0.0) mass *= s.length_m;
     const int k = phys - first_contact;
     (k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) += mass;
   };
@@ -380,7 +336,30 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
       if (!((k < Z ? result.inner_contact_size[k] : result.outer_contact_size[k - Z]) > 0.0))
         throw ModelError("fem: the flat of contact " + std::to_string(k) + " was not found on the meshed section");
   result.nodes = mesh_model(dim, "fem.size");
-  result.mesh = Mesh::from_gmsh_model(solid ? Geometry::solid : Geometry::planar);
+  result.mesh = Mesh::from_gmsh_model(Geometry::planar);
+  if (s.length_m > 0.0) {
+    // The shaft and the ring longer than the needles (P0 Table 1: ring 6.9 mm, shaft 17.3 mm against 6.8 mm
+    // needles): beyond the needles' ends by their overhang, in layers of about the needles' layer thickness. Their
+    // sides there: the shaft's in air (shaft_ends), the ring's bore in oil, its outside as within.
+    Extrusion e;
+    e.length_m = s.length_m;
+    e.layers = s.layers;
+    const double ring_overhang = 0.5 * (std::max(s.ring_length_m, s.length_m) - s.length_m);
+    const double shaft_overhang = 0.5 * (std::max(s.shaft_length_m, s.length_m) - s.length_m);
+    if (ring_overhang > 0.0) e.overhang_m["outer_ring"] = ring_overhang;
+    if (shaft_overhang > 0.0) e.overhang_m["shaft"] = shaft_overhang;
+    const auto& names = needle_section_surface_names();
+    e.end_faces = names[end_faces - 1];
+    e.added_boundaries[e.end_faces] = end_faces;
+    e.added_boundaries[names[outer_raceway - 1]] = outer_raceway;
+    if (shaft_overhang > 0.0) e.added_boundaries[names[shaft_ends - 1]] = shaft_ends;
+    e.beyond = [&names](const std::string& extended, const std::string& surface) {
+      if (extended == "shaft") return names[shaft_ends - 1];
+      return surface == names[outer_surface - 1] ? surface : names[outer_raceway - 1];
+    };
+    result.mesh = Mesh::extruded(result.mesh, e);
+    result.nodes = result.mesh.vertices();
+  }
   result.mesh_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -38,6 +38,20 @@ struct Material {
   double heat_capacity_J_per_m3K = 0.0; ///< rho c (transient problems only)
 };
 
+/// How Mesh::extruded makes a solid of hexahedra of a planar section (docs/theory/fem.md, "Geometry").
+struct Extrusion {
+  double length_m = 0.0; ///< every body over 0 <= z <= length_m
+  int layers = 1;        ///< element layers over length_m
+  /// Bodies longer than length_m: beyond both ends by this much, in layers of about length_m / layers.
+  std::map<std::string, double> overhang_m;
+  std::string end_faces = "end_faces"; ///< the surface of every face of constant z (each column's two ends)
+  /// The surface of a body's side beyond 0 <= z <= length_m, from the body and its section edge's surface ("" for an
+  /// edge inside the section, exposed where the neighbour's body ends); within it a side keeps its edge's surface.
+  std::function<std::string(const std::string& body, const std::string& section_surface)> beyond;
+  std::map<std::string, int> added_boundaries; ///< names and ids of the surfaces the section does not have
+  std::string size_key = "fem.size";           ///< the case-file key named when the solid would not fit in memory
+};
+
 /// A triangulated domain with named bodies (material ids) and named boundaries (boundary ids); built by the
 /// generators below or read from a Gmsh model (fem/gmsh_geometry).
 class Mesh {
@@ -60,6 +74,9 @@ public:
   /// The meshed model of the current Gmsh session, taken from memory (no file): as from_gmsh. The caller holds
   /// fem_library_lock() and the session (fem/gmsh_session.hpp).
   static Mesh from_gmsh_model(Geometry g);
+  /// The planar `section` extruded along z into a solid of hexahedra, each body over its own extent (Extrusion);
+  /// bodies keep their names, the sides their edges' surfaces.
+  static Mesh extruded(const Mesh& section, const Extrusion& e);
 
   void refine_globally(int times);
   /// Moves the cells whose centre satisfies `inside` into the body `name` (a new body, or an existing one).
@@ -67,6 +84,7 @@ public:
   [[nodiscard]] Geometry geometry() const;
   [[nodiscard]] int dimension() const;
   [[nodiscard]] std::size_t cells() const;
+  [[nodiscard]] std::size_t vertices() const; ///< the mesh's nodes
   [[nodiscard]] const std::map<std::string, int>& boundary_ids() const;
   [[nodiscard]] const std::map<std::string, int>& body_ids() const;
   /// Volume of a body as meshed (m^3; planar: area per metre of depth, m^2; axisymmetric: the solid of revolution),

@@ -106,6 +106,7 @@ void Mesh::refine_globally(int times) {
   check_memory(estimated_dofs(after, dimension(), 1), dimension(), 1, "fem.refinements");
   if (impl_->tria2) impl_->tria2->refine_global(static_cast<unsigned>(times));
   if (impl_->tria3) impl_->tria3->refine_global(static_cast<unsigned>(times));
+  impl_->measures.reset();
 }
 
 void Mesh::assign_body(const std::string& name, const std::function<bool(const Point& centre)>& inside) {
@@ -126,6 +127,7 @@ void Mesh::assign_body(const std::string& name, const std::function<bool(const P
   };
   if (impl_->tria2) apply(*impl_->tria2);
   if (impl_->tria3) apply(*impl_->tria3);
+  impl_->measures.reset();
   // A body left without cells is dropped: every listed body has a material to find.
   std::map<int, bool> used;
   const auto mark = [&](auto& tria) {
@@ -156,15 +158,34 @@ template <class Cell> double revolved_volume(const Cell& cell) {
   }
 }
 
-/// Sum of `term(cell)` over the active cells of whichever triangulation the mesh holds.
-template <class Term> double sum_over_cells(const Mesh::Impl& m, const Term& term) {
-  double sum = 0.0;
+/// The measures of every body and boundary in one pass over the active cells of whichever triangulation the mesh
+/// holds (Pappus for the straight edges of an axisymmetric section: 2 pi times the edge's centroid radius).
+Mesh::Impl::Measures measure_all(const Mesh::Impl& m) {
+  Mesh::Impl::Measures out;
+  const bool axi = m.geometry == Geometry::axisymmetric;
   const auto add = [&](const auto& tria) {
-    for (const auto& cell : tria.active_cell_iterators()) sum += term(cell);
+    for (const auto& cell : tria.active_cell_iterators()) {
+      out.body[static_cast<int>(cell->material_id())] += axi ? revolved_volume(cell) : cell->measure();
+      for (const auto& face : cell->face_iterators())
+        if (face->at_boundary())
+          out.boundary[static_cast<int>(face->boundary_id())] +=
+              face->measure() * (axi ? 2.0 * constants::pi * face->center()[0] : 1.0);
+    }
   };
   if (m.tria2) add(*m.tria2);
   if (m.tria3) add(*m.tria3);
-  return sum;
+  return out;
+}
+
+const Mesh::Impl::Measures& measures_of(const Mesh::Impl& m) {
+  const std::scoped_lock lock(m.measures_lock);
+  if (!m.measures) m.measures = std::make_unique<const Mesh::Impl::Measures>(measure_all(m));
+  return *m.measures;
+}
+
+double measure_of(const std::map<int, double>& measures, int id) {
+  const auto it = measures.find(id);
+  return it == measures.end() ? 0.0 : it->second;
 }
 
 } // namespace
@@ -172,30 +193,22 @@ template <class Term> double sum_over_cells(const Mesh::Impl& m, const Term& ter
 double Mesh::body_measure(const std::string& name) const {
   const auto it = impl_->body_ids.find(name);
   if (it == impl_->body_ids.end()) throw InputError("fem.bodies", "the mesh has no body \"" + name + "\"");
-  return sum_over_cells(*impl_, [&](const auto& cell) {
-    if (static_cast<int>(cell->material_id()) != it->second) return 0.0;
-    return impl_->geometry == Geometry::axisymmetric ? revolved_volume(cell) : cell->measure();
-  });
+  return measure_of(measures_of(*impl_).body, it->second);
 }
 
 double Mesh::boundary_measure(const std::string& name) const {
   const auto it = impl_->boundary_ids.find(name);
   if (it == impl_->boundary_ids.end()) throw InputError("fem.boundaries", "the mesh has no boundary \"" + name + "\"");
-  return sum_over_cells(*impl_, [&](const auto& cell) {
-    double area = 0.0;
-    for (const auto& face : cell->face_iterators())
-      if (face->at_boundary() && static_cast<int>(face->boundary_id()) == it->second)
-        // Pappus for the straight edges of an axisymmetric section: 2 pi times the edge's centroid radius.
-        area += face->measure() *
-                (impl_->geometry == Geometry::axisymmetric ? 2.0 * constants::pi * face->center()[0] : 1.0);
-    return area;
-  });
+  return measure_of(measures_of(*impl_).boundary, it->second);
 }
 
 Geometry Mesh::geometry() const { return impl_->geometry; }
 int Mesh::dimension() const { return impl_->tria3 ? 3 : 2; }
 std::size_t Mesh::cells() const {
   return impl_->tria3 ? impl_->tria3->n_active_cells() : impl_->tria2->n_active_cells();
+}
+std::size_t Mesh::vertices() const {
+  return impl_->tria3 ? impl_->tria3->n_used_vertices() : impl_->tria2->n_used_vertices();
 }
 const std::map<std::string, int>& Mesh::boundary_ids() const { return impl_->boundary_ids; }
 const std::map<std::string, int>& Mesh::body_ids() const { return impl_->body_ids; }
