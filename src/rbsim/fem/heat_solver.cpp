@@ -19,12 +19,14 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/rtree.h>
 #include <deal.II/numerics/vector_tools.h>
 #include <mpi.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -101,22 +103,43 @@ template <int dim> struct SolutionData : Solution::Impl {
   std::map<std::string, int> body_ids; ///< for the VTU's field data (ParaView shows the body a "body" value is)
   Geometry geometry = Geometry::planar;
 
-  /// The cell search's cache (vertex-to-cell map, R-tree of the vertices), built on the first point asked for, and
-  /// the last point's cell as the next one's hint: a path of points through a 300 000-node model costs milliseconds
-  /// instead of VectorTools::point_value's scan of every vertex and cell per point (~8 % of P0's 3D run).
+  /// The cell search's cache (R-trees of the cells' bounding boxes and of the vertices, the vertex-to-cell map), built
+  /// as first needed, and the last point's cell as the next one's hint: a path of points through a 300 000-node model
+  /// costs milliseconds instead of VectorTools::point_value's scan of every vertex and cell per point.
   mutable std::unique_ptr<dealii::GridTools::Cache<dim>> search;
   mutable typename dealii::Triangulation<dim>::active_cell_iterator hint{};
   mutable std::mutex search_lock;
+
+  /// The cell that holds q, and q in its unit cell: the last point's cell, else a cell whose bounding box holds q
+  /// (the cells' R-tree: ~0.1 s to build for P0's 3D bearing, where find_active_cell_around_point's vertex-to-cell
+  /// map took 0.45 s), else deal.II's search from the nearest vertex (a curved cell may bulge out of its vertices'
+  /// box). The end iterator if no cell holds it.
+  std::pair<typename dealii::Triangulation<dim>::active_cell_iterator, dealii::Point<dim>>
+  locate(const dealii::Point<dim>& q) const {
+    const auto holds = [&](const typename dealii::Triangulation<dim>::active_cell_iterator& cell,
+                           dealii::Point<dim>& unit) {
+      try {
+        unit = mapping->transform_real_to_unit_cell(cell, q);
+      } catch (const typename dealii::Mapping<dim>::ExcTransformationFailed&) { return false; }
+      return dealii::GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10);
+    };
+    dealii::Point<dim> unit;
+    if (hint.state() == dealii::IteratorState::valid && holds(hint, unit)) return {hint, unit};
+    if (!search) search = std::make_unique<dealii::GridTools::Cache<dim>>(*tria, *mapping);
+    std::vector<std::pair<dealii::BoundingBox<dim>, typename dealii::Triangulation<dim>::active_cell_iterator>> boxes;
+    search->get_cell_bounding_boxes_rtree().query(boost::geometry::index::intersects(q), std::back_inserter(boxes));
+    for (const auto& [box, cell] : boxes)
+      if (holds(cell, unit)) return {cell, unit};
+    try {
+      return dealii::GridTools::find_active_cell_around_point(*search, q, hint);
+    } catch (const std::exception&) { return {tria->end(), unit}; }
+  }
 
   [[nodiscard]] double at(const Point& p) const override {
     dealii::Point<dim> q;
     for (int d = 0; d < dim; ++d) q[d] = p[d];
     const std::scoped_lock lock(search_lock);
-    if (!search) search = std::make_unique<dealii::GridTools::Cache<dim>>(*tria, *mapping);
-    std::pair<typename dealii::Triangulation<dim>::active_cell_iterator, dealii::Point<dim>> found;
-    try {
-      found = dealii::GridTools::find_active_cell_around_point(*search, q, hint);
-    } catch (const std::exception&) { found.first = tria->end(); }
+    const auto found = locate(q);
     if (found.first == tria->end()) {
       std::ostringstream os;
       os << "fem: the point (" << p[0] << ", " << p[1] << ", " << p[2] << ") m is outside the mesh";
@@ -402,13 +425,41 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   const auto depends_on_T = [](const BoundaryCondition& bc) {
     return bc.kind == BoundaryCondition::Kind::convection && (bc.h_of_T_K || bc.emissivity > 0.0);
   };
+  // A cell that is a translate of the previous one, of the same material, has the same volume terms when they do
+  // not depend on where it lies (no source field, no previous field, planar or solid) and the mapping follows the
+  // vertices (no curved manifold): an extruded mesh's columns (P0's 3D bearing: 252 947 cells in 18 096 columns)
+  // pay one cell's quadrature per column. "Translate": every vertex offset from vertex 0 equal to the previous
+  // cell's within 1e-13 of the cell's size (layers of one thickness differ by round-off in z).
+  FullMatrix<double> Ke_volume(per_cell, per_cell);
+  Vector<double> Fe_volume(per_cell);
+  const auto manifolds = tria.get_manifold_ids();
+  const bool position_free = step == nullptr && !axi &&
+                             std::all_of(manifolds.begin(), manifolds.end(),
+                                         [](types::manifold_id id) { return id == numbers::flat_manifold_id; });
+  std::array<dealii::Tensor<1, dim>, GeometryInfo<dim>::vertices_per_cell> offsets{};
+  types::material_id last_material = numbers::invalid_material_id;
+  const auto translates = [&](const typename DoFHandler<dim>::active_cell_iterator& cell) {
+    bool same = position_free && cell->material_id() == last_material &&
+                !material_of.at(static_cast<int>(cell->material_id()))->heat_field;
+    const double size = cell->vertex(0).distance(cell->vertex(GeometryInfo<dim>::vertices_per_cell - 1));
+    for (unsigned v = 1; v < GeometryInfo<dim>::vertices_per_cell; ++v) {
+      const dealii::Tensor<1, dim> d = cell->vertex(v) - cell->vertex(0);
+      same = same && (d - offsets[v]).norm() <= 1e-13 * size;
+      offsets[v] = d;
+    }
+    last_material = cell->material_id();
+    return same;
+  };
   const auto assemble = [&](bool varying, SparseMatrix<double>& A, SparseMatrix<double>& A_full, Vector<double>& b,
                             Vector<double>& b_full) {
     for (const auto& cell : data->dof.active_cell_iterators()) {
       Ke = 0.0;
       Fe = 0.0;
       bool touched = !varying;
-      if (!varying) {
+      if (!varying && translates(cell)) {
+        Ke = Ke_volume; // the previous cell's volume terms (see translates)
+        Fe = Fe_volume;
+      } else if (!varying) {
         const Material& mat = *material_of.at(static_cast<int>(cell->material_id()));
         fv.reinit(cell);
         if (step != nullptr) fv.get_function_values(T_old, T_old_q);
@@ -426,6 +477,8 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
             Fe(i) += source * fv.shape_value(i, q) * w;
           }
         }
+        Ke_volume = Ke;
+        Fe_volume = Fe;
       }
       for (const auto f : cell->face_indices()) {
         if (!cell->face(f)->at_boundary()) continue;
