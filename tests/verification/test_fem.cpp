@@ -591,6 +591,18 @@ TEST(Fem, ExtrudedSectionKeepsItsSurfacesAndReproducesQuadratics) {
   EXPECT_LT(s.l2_error(exact), 1e-10);
   for (const Point& p : {Point{0.3, 0.4, 0.6}, Point{1.7, 0.2, -0.3}, Point{1.2, 0.9, 1.4}})
     EXPECT_NEAR(s.at(p), exact(p), 1e-10);
+  // Heat made in the ring only (uniform: its columns reuse one cell's volume terms), conductivities 3 and 40, all
+  // faces convected: the heat the faces give off, integrated from the field, is the heat made.
+  Problem heated;
+  heated.materials["body"] = {3.0, 0.0, {}};
+  heated.materials["ring"] = {40.0, 1000.0, {}};
+  BoundaryCondition air;
+  air.heat_transfer_W_per_m2K = 10.0;
+  air.temperature_K = 300.0;
+  for (const char* b : {"left", "right", "bottom", "top", "end_faces", "ring_beyond"}) heated.boundaries[b] = air;
+  const Solution h = solve_steady(solid, heated);
+  EXPECT_NEAR(h.heat_generated_W, 2000.0, 1e-9);
+  EXPECT_LT(h.energy_imbalance_relative, 1e-9);
   // A body extended that the section lacks, and an extrusion without layers, are refused.
   Extrusion bad = e;
   bad.overhang_m["housing"] = 1.0;
