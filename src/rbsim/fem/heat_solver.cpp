@@ -427,9 +427,9 @@ Solution solve(const dealii::Triangulation<dim>& tria, const Mesh& mesh, const P
   };
   // A cell that is a translate of the previous one, of the same material, has the same volume terms when they do
   // not depend on where it lies (no source field, no previous field, planar or solid) and the mapping follows the
-  // vertices (no curved manifold): an extruded mesh's columns (P0's 3D bearing: 252 947 cells in 18 096 columns)
-  // pay one cell's quadrature per column. "Translate": every vertex offset from vertex 0 equal to the previous
-  // cell's within 1e-13 of the cell's size (layers of one thickness differ by round-off in z).
+  // vertices (no curved manifold): an extruded mesh's columns (P0's 3D bearing: 252 947 cells in the 15 633 columns of
+  // its section) pay one cell's quadrature per column. "Translate": every vertex offset from vertex 0 equal to the
+  // previous cell's within 1e-13 of the cell's size (layers of one thickness differ by round-off in z).
   FullMatrix<double> Ke_volume(per_cell, per_cell);
   Vector<double> Fe_volume(per_cell);
   const auto manifolds = tria.get_manifold_ids();

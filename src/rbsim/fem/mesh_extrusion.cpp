@@ -85,12 +85,16 @@ Mesh Mesh::extruded(const Mesh& section, const Extrusion& e) {
   // The solid's node count before anything of its size is allocated: a section vertex is one node per level of the
   // bodies around it.
   std::vector<std::vector<int>> bodies_at(tria.n_vertices());
-  for (const auto& cell : tria.active_cell_iterators())
+  for (const auto& cell : tria.active_cell_iterators()) {
+    if (level_of.count(static_cast<int>(cell->material_id())) == 0)
+      throw ModelError("fem: a cell of the section belongs to no named body (id " +
+                       std::to_string(static_cast<int>(cell->material_id())) + ")");
     for (const unsigned v : cell->vertex_indices()) {
       std::vector<int>& around = bodies_at[cell->vertex_index(v)];
       if (std::find(around.begin(), around.end(), static_cast<int>(cell->material_id())) == around.end())
         around.push_back(static_cast<int>(cell->material_id()));
     }
+  }
   std::map<std::vector<int>, std::size_t> levels_around;
   std::size_t nodes = 0;
   for (std::vector<int>& around : bodies_at) {
