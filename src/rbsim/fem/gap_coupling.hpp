@@ -70,9 +70,9 @@ template <int dim> bool box_holds(const Face<dim>& b, const dealii::Point<dim>& 
 }
 
 /// Closest points to the points x on face `f` of `cell`, as unit-cell points: each x taken to the unit cell, onto the
-/// face's reference plane and into its square (exact for affine cells; the layers are thin against the cells). All
-/// of one side-a face's points in one call: the mapping's batched inverse (vectorised Newton, no exception where it
-/// fails - a failed point has distance infinity; the one-point inverse threw, with a backtrace, where it failed).
+/// face's reference plane and into its square (exact for affine cells; the layers are thin against the cells). The
+/// points in one call: the mapping's batched inverse (vectorised Newton, no exception where it fails - a failed point
+/// has distance infinity; the one-point inverse threw, with a backtrace, where it failed).
 template <int dim>
 void closest_on_face(const dealii::Mapping<dim>& mapping, const Face<dim>& f, const std::vector<dealii::Point<dim>>& x,
                      std::vector<dealii::Point<dim>>& unit, std::vector<double>& distance) {
@@ -146,7 +146,8 @@ GapCoupling couple_gaps(const dealii::DoFHandler<dim>& dof, const dealii::Mappin
       best_distance.assign(x.size(), std::numeric_limits<double>::infinity());
       best_unit.resize(x.size());
       // Each face of side b near a's face is tried for the points of a within max_gap of its bounding box only
-      // (a point farther from the box is farther than max_gap from the face).
+      // (a point farther from the box is farther than max_gap from the face: faces lie in their vertices' box, as
+      // boxes_meet assumes too).
       for (const gap::Face<dim>* b : near) {
         tried.clear(), x_tried.clear();
         for (unsigned q = 0; q < x.size(); ++q)
