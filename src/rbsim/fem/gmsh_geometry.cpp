@@ -344,6 +344,7 @@ NeedleSection build_section(const NeedleSectionSpec& s) {
     Extrusion e;
     e.length_m = s.length_m;
     e.layers = s.layers;
+    e.size_key = "fem.layers"; // the section passed fem.size's check: the layers (and overhangs) make it too big
     const double ring_overhang = 0.5 * (std::max(s.ring_length_m, s.length_m) - s.length_m);
     const double shaft_overhang = 0.5 * (std::max(s.shaft_length_m, s.length_m) - s.length_m);
     if (ring_overhang > 0.0) e.overhang_m["outer_ring"] = ring_overhang;
