@@ -215,6 +215,14 @@ if 'size = "' in fem:
     check("fem.size = 11 um on the section is refused up front with its cell estimate (not minutes of meshing)",
           r.returncode == 2 and "fem.size" in r.stderr and "cells" in r.stderr, r.stderr)
 
+    # the solid's estimate counts the shaft's overhang layers: 400 layers and a 135 mm shaft (~3.6e7 cells) are
+    # refused up front by the cell limit (the estimate without them passed, and the extrusion refused it after meshing)
+    path.write_text(fem.replace('model = "section"', 'model = "solid"\nlayers = 400\nshaft_length = "135 mm"').replace(
+        'base = "p0_needle_bearing.toml"', f'base = "{examples / "p0_needle_bearing.toml"}"'))
+    r = run("check", str(path))
+    check("a 400-layer solid with a 135 mm shaft is refused up front, its overhang layers counted",
+          r.returncode == 2 and "fem.layers" in r.stderr and "overhangs" in r.stderr, r.stderr)
+
 # the rig model: its meridian area over the size squared is estimated before Gmsh too
 rig = (examples / "p2_spindle_rig_fem.toml").read_text()
 if 'size = "1 mm"' in rig:

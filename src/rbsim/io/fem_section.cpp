@@ -169,15 +169,29 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
   f.vtu = t.boolean_or("vtu", f.vtu);
   if (!rig) {
     // The cross-section's area (to the outer ring's diameter) over the element size squared, times the layers of the
-    // solid model, with the contact films' refinement as a factor 4 - an upper estimate of the cells.
+    // solid model - and the shaft's and the ring's sections times their overhangs' layers (as Mesh::extruded lays
+    // them) - with the contact films' refinement as a factor 4: an upper estimate of the cells.
     const double D = bearing.outer_ring_diameter_m > 0.0 ? bearing.outer_ring_diameter_m
                                                          : bearing.pitch_diameter_m + 3.0 * bearing.element_diameter_m;
-    const double cells = 4.0 * 0.25 * constants::pi * D * D / (f.size_m * f.size_m) *
-                         (f.model == "solid" ? static_cast<double>(f.layers) : 1.0);
+    const auto disk = [](double diameter) { return 0.25 * constants::pi * diameter * diameter; };
+    double layered_area = disk(D);
+    if (f.model == "solid") {
+      const double L = bearing.element_length_m, layer = L / f.layers;
+      const auto overhang_layers = [&](double length) {
+        const double overhang = 0.5 * (std::max(length, L) - L);
+        return overhang > 0.0 ? 2.0 * std::max(1.0, std::round(overhang / layer)) : 0.0;
+      };
+      layered_area = disk(D) * f.layers + disk(bearing.inner_raceway_diameter_m()) * overhang_layers(f.shaft_length_m) +
+                     (disk(D) - disk(bearing.outer_raceway_diameter_m())) * overhang_layers(f.ring_width_m);
+    }
+    const double cells = 4.0 * layered_area / (f.size_m * f.size_m);
     const bool by_layers = f.model == "solid" && f.layers > 16;
-    refuse_large_mesh(t, by_layers ? "layers" : "size", cells, f.model == "solid" ? 3 : 2, f.degree,
-                      f.model == "solid" ? "cross-section area / size^2 x layers, x4 for the contact films"
-                                         : "cross-section area / size^2, x4 for the contact films");
+    refuse_large_mesh(
+        t, by_layers ? "layers" : "size", cells, f.model == "solid" ? 3 : 2, f.degree,
+        f.model == "solid"
+            ? "cross-section area / size^2 x layers, the shaft's and ring's over their overhangs' layers, "
+              "x4 for the contact films"
+            : "cross-section area / size^2, x4 for the contact films");
   }
   if (rig) {
     if (!t.is_table("rig")) throw InputError(t.key_path("rig"), "the rig model needs a [fem.rig] table");
