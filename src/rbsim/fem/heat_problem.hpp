@@ -2,7 +2,9 @@
 // Steady heat conduction by finite elements (docs/theory/fem.md): the problem as plain data, free of deal.II so that
 // case readers and the pipeline do not compile its headers. Units SI; temperatures in K. Planar 2D problems are per
 // metre of depth (W/m), axisymmetric ones (x = r, y = z) per full revolution (W), 3D ones in W.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -51,6 +53,12 @@ struct Extrusion {
   std::map<std::string, int> added_boundaries; ///< names and ids of the surfaces the section does not have
   std::string size_key = "fem.size";           ///< the case-file key named when the solid would not fit in memory
 };
+
+/// Element layers of an overhang beyond one end of an extruded solid (Mesh::extruded; also the case loader's cell
+/// estimate): of about the common layers' thickness length_m / layers, at least one; none without overhang.
+inline int overhang_layers(double length_m, int layers, double overhang_m) {
+  return overhang_m > 0.0 ? std::max(1, static_cast<int>(std::lround(overhang_m / (length_m / layers)))) : 0;
+}
 
 /// A triangulated domain with named bodies (material ids) and named boundaries (boundary ids); built by the
 /// generators below or read from a Gmsh model (fem/gmsh_geometry).

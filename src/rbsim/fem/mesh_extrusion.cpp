@@ -22,7 +22,7 @@ namespace {
 /// A body's axial levels, ascending: the common layers over [0, L], and the overhang's below and above.
 std::vector<double> levels_of(double length, int layers, double overhang) {
   std::vector<double> z;
-  const int n = overhang > 0.0 ? std::max(1, static_cast<int>(std::lround(overhang / (length / layers)))) : 0;
+  const int n = overhang_layers(length, layers, overhang);
   for (int k = n; k >= 1; --k) z.push_back(-overhang * k / n);
   for (int k = 0; k <= layers; ++k) z.push_back(length * k / layers);
   for (int k = 1; k <= n; ++k) z.push_back(length + overhang * k / n);

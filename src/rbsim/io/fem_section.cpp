@@ -176,13 +176,12 @@ FemCase read_fem_section(TableReader& t, const BearingGeometry& bearing) {
     const auto disk = [](double diameter) { return 0.25 * constants::pi * diameter * diameter; };
     double layered_area = disk(D);
     if (f.model == "solid") {
-      const double L = bearing.element_length_m, layer = L / f.layers;
-      const auto overhang_layers = [&](double length) {
-        const double overhang = 0.5 * (std::max(length, L) - L);
-        return overhang > 0.0 ? 2.0 * std::max(1.0, std::round(overhang / layer)) : 0.0;
+      const double L = bearing.element_length_m;
+      const auto both_ends = [&](double length) { // the layers beyond the needles at both ends
+        return 2.0 * fem::overhang_layers(L, f.layers, 0.5 * (std::max(length, L) - L));
       };
-      layered_area = disk(D) * f.layers + disk(bearing.inner_raceway_diameter_m()) * overhang_layers(f.shaft_length_m) +
-                     (disk(D) - disk(bearing.outer_raceway_diameter_m())) * overhang_layers(f.ring_width_m);
+      layered_area = disk(D) * f.layers + disk(bearing.inner_raceway_diameter_m()) * both_ends(f.shaft_length_m) +
+                     (disk(D) - disk(bearing.outer_raceway_diameter_m())) * both_ends(f.ring_width_m);
     }
     const double cells = 4.0 * layered_area / (f.size_m * f.size_m);
     const bool by_layers = f.model == "solid" && f.layers > 16;
