@@ -52,11 +52,14 @@ add_test(NAME robustness.slip_map_zero_failures
          COMMAND robustness_tests --gtest_filter=SlipMap.*)
 add_test(NAME robustness.thermal_map_zero_failures
          COMMAND robustness_tests --gtest_filter=ThermalMap.*)
-add_test(NAME robustness.quasi_static_random_points_failures_bounded
-         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.RandomPointFailuresBounded)
-add_test(NAME robustness.known_deviation.quasi_static_random_points_zero_failures
+add_test(NAME robustness.quasi_static_random_points_zero_failures
          COMMAND robustness_tests --gtest_filter=QuasiStaticMap.ZeroFailuresAtRandomOperatingPoints)
-set_tests_properties(robustness.known_deviation.quasi_static_random_points_zero_failures PROPERTIES WILL_FAIL TRUE)
+add_test(NAME robustness.quasi_static_more_random_points_failures_bounded
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.MoreRandomPointFailuresBounded)
+add_test(NAME robustness.known_deviation.quasi_static_more_random_points_zero_failures
+         COMMAND robustness_tests --gtest_filter=QuasiStaticMap.ZeroFailuresAtMoreRandomOperatingPoints)
+set_tests_properties(robustness.known_deviation.quasi_static_more_random_points_zero_failures PROPERTIES WILL_FAIL
+                                                                                                         TRUE)
 rbsim_gtest(validation_tests validation/test_p0_needle.cpp validation/test_p2_spindle.cpp
             validation/test_p0_losses.cpp validation/test_p1_network.cpp
             validation/test_p2_network.cpp validation/test_p3_slip.cpp validation/test_p0_dynamics.cpp

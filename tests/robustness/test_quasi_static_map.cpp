@@ -306,28 +306,36 @@ TEST(QuasiStaticMap, ZeroFailuresOverEveryOperatingMap) {
 
 // The same between the grid's lines: 300 seeded random points per family (17 families, with 15 and 40 deg contact
 // angles, a 50 um clearance, an X pair with spring preload and an O pair with displacement preload), both rings
-// rotating, any load and moment direction. The target is zero failures; a known deviation today (docs/validation.md,
-// map-2): 3 of 5 100 points fail, each a near-mechanism (loads of 1e-6 to 1e-4 of the 4.2 GPa load on a single
-// angular-contact row at speed, or a deep-groove ring carried by one ball under a 3e-6 N axial load).
-MapTotals run_random_maps() {
-  unsigned seed = 20261216;
-  return run_every_map(random_map_cases(), [&seed](MapCase& m) { return run_random_map(m, seed++, 300); });
+// rotating, any load and moment direction: zero failures (since 2026-12-18, the load continuation; 2 of 5 100
+// failed before it, 3 until the day before).
+MapTotals run_random_maps(unsigned seed, int points) {
+  return run_every_map(random_map_cases(), [&seed, points](MapCase& m) { return run_random_map(m, seed++, points); });
 }
 
 TEST(QuasiStaticMap, ZeroFailuresAtRandomOperatingPoints) {
-  const MapTotals t = run_random_maps();
+  const MapTotals t = run_random_maps(20261216, 300);
   EXPECT_GE(t.solves, 5000);
   EXPECT_EQ(t.failed, 0);
   for (const std::string& f : t.failures) ADD_FAILURE() << f;
 }
 
-// Today's bound on the random map (measured 2026-12-18: 2 failures, the 15-degree counter-rotating point and the
-// one-ball deep-groove point; 3 from 2026-12-16 until the 40-degree point solved): at most 2 failures, none in a
-// family with a preload or rollers, none with a load above 1e-3 of the family's 4.2 GPa load except the one-ball
-// deep-groove point.
-TEST(QuasiStaticMap, RandomPointFailuresBounded) {
-  const MapTotals t = run_random_maps();
-  EXPECT_GE(t.solves, 5000);
+// A wider random map, 1 000 points per family from another seed (17 000 solves). The target is zero failures; a
+// known deviation today (docs/validation.md, map-3): 2 fail, each a near-mechanism at speed under loads of 1e-9 to
+// 1e-5 of the 4.2 GPa load (a deep-groove ring without clearance among balls seated by their centrifugal force
+// under 2e-5 N; a 40 deg single row between counter-rotating rings under 0.1 N). The code before the load
+// continuation failed 5 here.
+TEST(QuasiStaticMap, ZeroFailuresAtMoreRandomOperatingPoints) {
+  const MapTotals t = run_random_maps(1, 1000);
+  EXPECT_GE(t.solves, 17000);
+  EXPECT_EQ(t.failed, 0);
+  for (const std::string& f : t.failures) ADD_FAILURE() << f;
+}
+
+// Today's bound on the wider map (measured 2026-12-18: 2 failures): at most 2, none in a family with a preload or
+// rollers.
+TEST(QuasiStaticMap, MoreRandomPointFailuresBounded) {
+  const MapTotals t = run_random_maps(1, 1000);
+  EXPECT_GE(t.solves, 17000);
   EXPECT_LE(t.failed, 2);
   for (const std::string& f : t.failures) {
     EXPECT_EQ(f.find("preload"), std::string::npos) << f;

@@ -171,3 +171,32 @@ TEST(Equilibrium, AtRestNoElementIsLoadedOnOneRacewayAlone) {
     EXPECT_GT(free, 0) << v.example << " " << v.radial_N << " N: the case should have free elements";
   }
 }
+
+// Loads far below the elements' centrifugal forces at speed, where Newton, the spring homotopy and the speed
+// continuation all fail (operating map map-3): a deep-groove 209 with 50 um clearance between counter-rotating rings
+// under 846 N radial and 7.4 uN axial (the ring tilts among balls seated by 1.6 kN of centrifugal force each), and the
+// P3 NU 232 under a pure moment of 0.5 mN m. The load continuation finds an equilibrium to 1e-9 of the load.
+TEST(Equilibrium, LoadContinuationSolvesTinyLoadsAtSpeed) {
+  Case ball = test::example_case("deep_groove_209");
+  ball.bearing.inner_ring_bore_m = 45e-3;
+  ball.bearing.outer_ring_diameter_m = 85e-3;
+  ball.bearing.radial_clearance_m = 50e-6;
+  ball.operating.inner_speed_rad_s = 4478.52 * constants::rpm_to_rad_per_s;
+  ball.operating.outer_speed_rad_s = -41676.4 * constants::rpm_to_rad_per_s;
+  ball.operating.radial_load_N = 846.440516;
+  ball.operating.radial_load_angle_rad = 0.641308504;
+  ball.operating.axial_load_N = 7.43883381e-06;
+  Case roller = test::example_case("p3_nu232");
+  roller.operating.inner_speed_rad_s = 6937.98 * constants::rpm_to_rad_per_s;
+  roller.operating.outer_speed_rad_s = -4224.39 * constants::rpm_to_rad_per_s;
+  roller.operating.radial_load_N = 0.0;
+  roller.operating.tilt_moment_Nm = 0.00050057697;
+  roller.operating.tilt_moment_angle_rad = 3.50710838;
+  for (const Case* c : {&ball, &roller}) {
+    const QuasiStaticResult q = solve_quasi_static(c->bearing, c->lubricant, c->operating, c->options);
+    EXPECT_EQ(q.solution_path, "load continuation") << c->name;
+    const double scale =
+        std::max({c->operating.radial_load_N, c->operating.tilt_moment_Nm / c->bearing.element_length_m, 1.0});
+    EXPECT_LT(relative_residual(q, scale, 0.5 * c->bearing.pitch_diameter_m), 1e-9) << c->name;
+  }
+}

@@ -609,7 +609,7 @@ private:
     at(s.c_xi, s.c_eta, e);
     // A bound on the work of one solve, so that no input can make it run for minutes: ~10^7 ball evaluations
     // (a few seconds); the common case uses ~10^3-10^4.
-    if ((evaluations_ += 1) > evaluation_budget) return false;
+    if ((evaluations_ += 1) > evaluation_limit_) return false;
     double norm = norm2(e.g), previous_norm = std::numeric_limits<double>::infinity();
     const double max_step = 0.05 * g_.element_diameter_m;
     for (int it = 0; it <= max_iterations; ++it) {
@@ -823,10 +823,17 @@ private:
   bool spinning_ = false;
   mutable long evaluations_ = 0, failed_line_searches_ = 0;
   long reactions_ = 0;
+  long evaluation_limit_ = evaluation_budget;
 
 public:
-  static constexpr long evaluation_budget = 4'000'000;
-  [[nodiscard]] bool budget_exhausted() const { return evaluations_ > evaluation_budget; }
+  static constexpr long evaluation_budget = 8'000'000;
+  [[nodiscard]] bool budget_exhausted() const { return evaluations_ > evaluation_limit_; }
+  /// Lets one attempt use only part of the solve's work bound: at most half of what is left (so that the attempt
+  /// after it keeps the other half); `false` restores the whole bound.
+  void limit_to_half_of_remaining_work(bool on) {
+    evaluation_limit_ =
+        on ? evaluations_ + (evaluation_budget - std::min(evaluations_, evaluation_budget)) / 2 : evaluation_budget;
+  }
   [[nodiscard]] QuasiStaticResult::Work work() const { return {evaluations_, reactions_, failed_line_searches_}; }
 };
 
@@ -997,7 +1004,9 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
   const RingSolution homotopy = out.ring;
   bool speed_failed = false;
   if (model.spinning() && !model.budget_exhausted()) {
-    // From rest (no centrifugal force, gyroscopic moment or expansion) to the operating speed.
+    // From rest (no centrifugal force, gyroscopic moment or expansion) to the operating speed, with half of the work
+    // left: the load continuation below keeps the rest.
+    model.limit_to_half_of_remaining_work(true);
     model.set_speed_scale(0.0);
     RingSolution at = solve_ring_homotopy(p, x0);
     double s = 0.0, step = 0.25;
@@ -1019,6 +1028,7 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
       }
     }
     model.set_speed_scale(1.0);
+    model.limit_to_half_of_remaining_work(false);
     if (at.converged && s >= 1.0) {
       out.ring = at;
       out.path = "speed continuation";
@@ -1026,12 +1036,34 @@ SolveOutcome solve_equilibrium(BallBearingModel& model, const BearingGeometry& g
     }
     speed_failed = true;
   }
+  // Load continuation (ring_equilibrium.hpp): tiny loads at speed (a few newtons against the balls' centrifugal
+  // forces, or micronewtons of axial load beside a radial one) leave the ring nearly a mechanism, and Newton from
+  // the start wanders. A load below a ball's centrifugal force lets the ring float among balls seated on the outer
+  // raceway, so the path starts from at least that force (1e-3 of the load scale at rest).
+  bool load_failed = false;
+  if (!model.budget_exhausted()) {
+    const int n = model.unknowns();
+    Eigen::VectorXd loads = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < 5; ++k) loads[k] = applied[k];
+    const double floor = std::max(1e-3 * scale, model.spinning() ? model.nominal_centrifugal_force() : 0.0);
+    const Eigen::VectorXd increment =
+        well_posed_load_increment(p, loads, {{0, 1, 1.0}, {1, 2, 1.0}, {3, 2, Rc}}, floor);
+    const RingSolution along =
+        solve_ring_load_continuation(p, loads, increment, x0, [&model] { return model.budget_exhausted(); });
+    if (along.converged) {
+      out.ring = along;
+      out.path = "load continuation";
+      return out;
+    }
+    load_failed = true;
+  }
   std::ostringstream os;
   os << "ball bearing equilibrium did not converge after " << first.iterations << " Newton iterations: last residual "
      << first.report.residual.transpose() << " (N, N m), " << first.report.residual_norm
      << " x tolerance; started from " << state_text(x0) << ", stopped at " << state_text(first.x)
      << "; the spring homotopy stopped at " << state_text(homotopy.x)
      << (speed_failed ? "; the speed continuation from rest failed too" : "")
+     << (load_failed ? "; the load continuation from doubled loads failed too" : "")
      << (model.budget_exhausted() ? " (stopped at the work bound of the solve)" : "");
   throw SolverError(os.str());
 }

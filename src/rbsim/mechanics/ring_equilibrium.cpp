@@ -1,5 +1,6 @@
 #include "rbsim/mechanics/ring_equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -108,6 +109,72 @@ RingSolution solve_ring_homotopy(const RingProblem& p, const Eigen::VectorXd& x0
   last.iterations = iterations;
   last.stages = stages;
   return last;
+}
+
+Eigen::VectorXd well_posed_load_increment(const RingProblem& p, const Eigen::VectorXd& applied,
+                                          const std::vector<LoadGroup>& groups, double floor) {
+  Eigen::VectorXd increment = Eigen::VectorXd::Zero(applied.size());
+  for (const LoadGroup& group : groups) {
+    const auto part = applied.segment(group.first, group.count);
+    const double size = part.norm();
+    if (!(size > 0.0)) continue;
+    const double target = std::max(2.0 * size, floor * group.unit);
+    increment.segment(group.first, group.count) = part * (target / size - 1.0);
+  }
+  for (Eigen::Index k = 0; k < increment.size(); ++k)
+    if (!p.free[k]) increment[k] = 0.0;
+  return increment;
+}
+
+RingSolution solve_ring_load_continuation(const RingProblem& p, const Eigen::VectorXd& applied,
+                                          const Eigen::VectorXd& increment, const Eigen::VectorXd& x0,
+                                          const std::function<bool()>& stop) {
+  double lambda = 1.0;
+  RingProblem q = p;
+  q.residual = [&p, &increment, &lambda](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    if (!p.residual(x, r)) return false;
+    r += lambda * increment;
+    return true;
+  };
+  const auto solve = [&](const Eigen::VectorXd& from) {
+    RingSolution s = solve_ring_direct(q, from);
+    if (!s.converged && !stop()) s = solve_ring_homotopy(q, from);
+    return s;
+  };
+  if (p.reset_elements) p.reset_elements();
+  RingSolution at = solve(x0);
+  int iterations = at.iterations, stages = at.stages;
+  double factor = 0.25, reached = 1.0;
+  // At most 200 steps: a path that needs more is not converging (a free 20-decade descent takes 35).
+  for (int step = 0; at.converged && reached > 0.0 && !stop(); ++step) {
+    if (step == 200) {
+      at.converged = false;
+      break;
+    }
+    bool close = true;
+    for (Eigen::Index k = 0; k < increment.size(); ++k)
+      if (p.free[k])
+        close =
+            close && reached * factor * std::abs(increment[k]) <= 0.1 * std::max(std::abs(applied[k]), p.tolerance[k]);
+    lambda = close ? 0.0 : reached * factor;
+    RingSolution trial = solve(at.x);
+    iterations += trial.iterations;
+    stages += trial.stages;
+    if (trial.converged) {
+      at = trial;
+      reached = lambda;
+      factor = 0.25;
+    } else if (factor < 0.99) {
+      factor = std::sqrt(factor);
+    } else {
+      at = trial;
+      at.converged = false;
+    }
+  }
+  at.converged = at.converged && reached == 0.0;
+  at.iterations = iterations;
+  at.stages = stages;
+  return at;
 }
 
 } // namespace rbsim

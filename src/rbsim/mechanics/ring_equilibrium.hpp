@@ -41,4 +41,26 @@ RingSolution solve_ring_direct(const RingProblem& p, const Eigen::VectorXd& x0);
 /// Spring homotopy from x0: k = spring, spring/10, ..., spring*1e-8, then 0.
 RingSolution solve_ring_homotopy(const RingProblem& p, const Eigen::VectorXd& x0);
 
+/// A group of load components scaled together (a radial load's or a moment's two components, an axial load).
+struct LoadGroup {
+  int first = 0, count = 1;
+  double unit = 1.0; ///< the group's floor is floor * unit (moments: a lever, m)
+};
+
+/// What a load continuation adds to the applied loads at its start: each group that is not zero is doubled and
+/// raised to at least floor * unit, in its own direction. Zero groups stay zero (their symmetry holds the ring), and
+/// so do held unknowns. Size n, zero beyond the groups.
+Eigen::VectorXd well_posed_load_increment(const RingProblem& p, const Eigen::VectorXd& applied,
+                                          const std::vector<LoadGroup>& groups, double floor);
+
+/// Load continuation: the problem with the applied loads moved by lambda * increment (added to the residual), from
+/// lambda = 1 (solved from x0, directly or by the homotopy) towards 0, lambda falling by a factor 4 per step (after a
+/// failed step, the square root of the last factor), each step from the last equilibrium. The step to lambda = 0 is
+/// taken once the change left in every free component is below a tenth of its applied value or of its tolerance, so
+/// that tiny loads are approached geometrically to the end. `stop` ends it early (a work bound), and so do 200 steps.
+/// Converged only at lambda = 0.
+RingSolution solve_ring_load_continuation(const RingProblem& p, const Eigen::VectorXd& applied,
+                                          const Eigen::VectorXd& increment, const Eigen::VectorXd& x0,
+                                          const std::function<bool()>& stop);
+
 } // namespace rbsim

@@ -460,17 +460,27 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
   p.reset_elements = [&] { model.reset_rollers(); };
   const Eigen::VectorXd start = x;
   RingSolution sol = solve_ring_direct(p, x);
-  int stages = 1;
+  const char* path = "direct";
   if (!sol.converged) {
     const RingSolution first = sol;
     sol = solve_ring_homotopy(p, start);
-    stages = sol.stages + 1;
+    path = "homotopy";
+    RingSolution homotopy = sol;
+    if (!sol.converged) {
+      // Tiny loads beside the rollers' centrifugal force: a load continuation from at least that force
+      // (ring_equilibrium.hpp), as for ball bearings.
+      const Eigen::Map<const Eigen::Vector4d> loads(applied);
+      const double floor = std::max(1e-3 * scale, model.centrifugal());
+      const Eigen::VectorXd increment = well_posed_load_increment(p, loads, {{0, 2, 1.0}, {2, 2, L}}, floor);
+      sol = solve_ring_load_continuation(p, loads, increment, start, [] { return false; });
+      path = "load continuation";
+    }
     if (!sol.converged) {
       std::ostringstream os;
       os << "roller bearing equilibrium did not converge after " << first.iterations
          << " Newton iterations: last residual " << first.report.residual.transpose() << " (N, N m); started from "
          << state_text(start) << ", stopped at " << state_text(first.x) << "; the spring homotopy stopped at "
-         << state_text(sol.x);
+         << state_text(homotopy.x) << "; the load continuation from doubled loads failed too";
       throw SolverError(os.str());
     }
   }
@@ -482,7 +492,7 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
   QuasiStaticResult res;
   res.converged = true;
   res.iterations = sol.iterations;
-  res.solution_path = stages > 1 ? "homotopy" : "direct";
+  res.solution_path = path;
   res.held = op.held;
   double worst = 0.0;
   for (int k = 0; k < 4; ++k) {
