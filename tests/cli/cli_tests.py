@@ -257,6 +257,17 @@ with tempfile.TemporaryDirectory() as tmp:
     check("all-failed sweep exits 3", r.returncode == 3 and "every point of the sweep failed" in r.stderr,
           f"{r.returncode} {r.stderr}")
 
+    # A coupled transient whose heat drives the bearing past 1000 degC (P1 at 24 000 r/min from a 26 degC start)
+    # stops as a runaway: exit 3, the temperatures and the time named, no NaN and no output left behind.
+    p1 = (examples / "p1_split_inner_ring.toml").read_text().replace('inner_ring_speed = "16000 rpm"',
+                                                                     'inner_ring_speed = "24000 rpm"')
+    (tmp / "p1_runaway.toml").write_text(p1)
+    r = run("run", str(tmp / "p1_runaway.toml"), "--out", str(tmp / "p1_runaway"))
+    check("coupled runaway exits 3 naming the state",
+          r.returncode == 3 and "ran away" in r.stderr and "at t = " in r.stderr and "nan" not in r.stderr,
+          f"{r.returncode} {r.stderr}")
+    check("coupled runaway leaves no output", not (tmp / "p1_runaway").exists())
+
     # 4. A single angular-contact bearing with no axial load cannot carry its radial load: input error.
     acbb = (examples / "p2_spindle_pair.toml").read_text()
     acbb = acbb.replace('arrangement = "back_to_back"\n', "").replace('row_spacing = "30 mm"\n', "")

@@ -76,3 +76,21 @@ TEST(ValidationP1Network, SteadyEnergyBalance) {
   const Results r = run_case(c);
   EXPECT_LT(r.thermal->energy_imbalance_relative, 1e-9);
 }
+
+// The history's losses are the loss model's at each time (coupled: they fall as the oil warms, from the cold-start
+// value the first update gives), not the final value repeated; and a run whose temperatures pass the bearing's
+// service limit says so (the P1 example's balls reach ~400 degC in its first minutes).
+TEST(ValidationP1Network, HistoryCarriesTheLossesOfEachTimeAndTheServiceLimitWarns) {
+  Case c = p1_condition(3821, 2598);
+  c.thermal.duration_s = 1800.0;
+  c.thermal.output_interval_s = 300.0;
+  const Results r = run_case(c);
+  const ThermalRunResult& t = *r.thermal;
+  ASSERT_EQ(t.losses_W.size(), t.times_s.size());
+  ASSERT_EQ(t.coupling.size(), t.times_s.size());
+  for (std::size_t k = 0; k < t.times_s.size(); ++k) EXPECT_DOUBLE_EQ(t.losses_W[k], t.coupling[k].power_W) << k;
+  EXPECT_GT(t.losses_W.front(), 1.5 * t.losses_W.back()); // 5875 W at the start, 3318 W at 0.5 h
+  bool warned = false;
+  for (const std::string& w : t.warnings) warned = warned || w.find("service limit") != std::string::npos;
+  EXPECT_TRUE(warned);
+}

@@ -675,3 +675,25 @@ TEST(NeedleDynamics, SingleNeedleCarriesTheLoadAndRollsPurely) {
   EXPECT_LT(std::abs(snap.inner_sliding_m_s[0]), 2e-5 * std::abs(w_o) * r_o); // against 6.7 m/s surface speed
   EXPECT_LT(std::abs(snap.outer_sliding_m_s[0]), 2e-5 * std::abs(w_o) * r_o);
 }
+
+// With no radial load at 16 000 r/min the needles ride on the outer raceway, pressed by their centrifugal force:
+// the window's minimum inner film is over no loaded contact, reads 0, and the run says what that 0 means. At P0's
+// test load both raceways carry, and nothing is said.
+TEST(NeedleDynamics, SaysWhenARacewayCarriedNothingInTheWindow) {
+  const auto warned = [](const DynamicsRun& run, const std::string& raceway) {
+    for (const std::string& w : run.warnings)
+      if (w.find("touched the " + raceway + " raceway") != std::string::npos) return true;
+    return false;
+  };
+  Case c = test::example_case("p0_needle_dynamics");
+  const DynamicsRun loaded = run_dynamics(c);
+  EXPECT_GT(loaded.average.min_inner_film_m, 0.0);
+  EXPECT_FALSE(warned(loaded, "inner"));
+  EXPECT_FALSE(warned(loaded, "outer"));
+  c.operating.radial_load_N = 0.0;
+  c.operating.outer_speed_rad_s = 16000.0 * constants::rpm_to_rad_per_s;
+  const DynamicsRun free = run_dynamics(c);
+  EXPECT_EQ(free.average.min_inner_film_m, 0.0);
+  EXPECT_TRUE(warned(free, "inner"));
+  EXPECT_FALSE(warned(free, "outer"));
+}

@@ -190,6 +190,7 @@ BallDynamicsRun run_ball_dynamics(const Case& c) {
   if (!slow_hint.empty()) run.warnings.push_back("dynamics: " + slow_hint);
   warn_if_window_mean_unresolved(
       run, [](const BallDynamicsSample& s) { return s.drive_torque_Nm; }, "drive torque (N m)");
+  warn_if_a_raceway_carried_nothing(run);
   run.stats = integ.stats();
   return run;
 }

@@ -137,6 +137,7 @@ DynamicsRun run_dynamics(const Case& c) {
   store_dynamics_window(run, std::move(w), window_average);
   warn_if_window_mean_unresolved(
       run, [](const DynamicsSample& s) { return s.drive_torque_Nm; }, "drive torque (N m)");
+  warn_if_a_raceway_carried_nothing(run);
   run.stats = integ.stats();
   return run;
 }

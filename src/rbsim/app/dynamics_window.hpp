@@ -118,4 +118,15 @@ template <class Run, class Value> void warn_if_window_mean_unresolved(Run& run, 
   run.warnings.push_back(os.str());
 }
 
+/// The window's minimum films are over the loaded contacts; a raceway that no element touched in the window has
+/// none, and its `min_*_film_m` reads 0. Says so, so that the 0 is not taken for a film that has collapsed.
+template <class Run> void warn_if_a_raceway_carried_nothing(Run& run) {
+  for (const auto& [film, raceway] :
+       {std::pair{run.average.min_inner_film_m, "inner"}, std::pair{run.average.min_outer_film_m, "outer"}})
+    if (!(film > 0.0))
+      run.warnings.push_back(std::string("dynamics: no rolling element touched the ") + raceway +
+                             " raceway in the window: min_" + raceway +
+                             "_film_m = 0 stands for no loaded contact, not for a film that has collapsed");
+}
+
 } // namespace rbsim

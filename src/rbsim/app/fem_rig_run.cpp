@@ -217,8 +217,10 @@ FemRun run_fem_rig(const Case& c, const MechanicsAndLosses& first) {
       relax.update(x, mapped);
     // P2 sec. 2.3: the losses at the mean of the balls' and rings' temperatures.
     const double T_mean = (x[0] + x[1] + x[2]) / 3.0;
-    at = case_at_temperatures(c, x[0], x[1], x[2], T_mean, t.initial_K, with_clearance);
-    ml = heat_source(at);
+    CoupledFinalState next = coupled_state(c, "at iteration " + std::to_string(it + 1), x[0], x[1], x[2], T_mean,
+                                           t.initial_K, with_clearance, false);
+    at = std::move(next.hot);
+    ml = std::move(next.source);
   }
   run.heat_W = ml.losses.total_W;
   const HeatPlacement placed = place_heat(ml.losses);

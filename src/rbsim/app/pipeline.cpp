@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <sstream>
 
 #include "rbsim/app/fem_stage.hpp"
 #include "rbsim/core/constants.hpp"
@@ -99,7 +100,49 @@ MechanicsAndLosses heat_source(const Case& c) {
   return out;
 }
 
+CoupledFinalState coupled_state(const Case& base, const std::string& when, double Ti_K, double Tb_K, double Te_K,
+                                double T_oil_K, double T_assembly_K, bool thermal_clearance, bool in_time) {
+  try {
+    if (in_time) require_no_runaway(Ti_K, Tb_K, Te_K, T_oil_K);
+    Case hot = case_at_temperatures(base, Ti_K, Tb_K, Te_K, T_oil_K, T_assembly_K, thermal_clearance);
+    try {
+      MechanicsAndLosses source = heat_source(hot);
+      return {std::move(hot), std::move(source)};
+    } catch (const SolverError& e) {
+      std::ostringstream os;
+      os.precision(4);
+      os << "thermo-mechanical coupling " << when << " (inner ring " << Ti_K - 273.15 << " degC, rolling elements "
+         << Tb_K - 273.15 << " degC, outer ring " << Te_K - 273.15 << " degC, oil " << T_oil_K - 273.15
+         << " degC; operating clearance " << hot.bearing.radial_clearance_m * 1e6 << " um): " << e.what();
+      throw SolverError(os.str());
+    }
+  } catch (const ModelError& e) { throw ModelError(std::string(e.what()) + " (" + when + ")"); }
+}
+
 namespace {
+
+/// A warning when a run's temperatures pass the bearing's service limit (coupling.hpp): the hottest node, its value
+/// and the time.
+void warn_above_service_limit(ThermalRunResult& out) {
+  double hottest = -1e300;
+  std::size_t at = 0, node = 0;
+  for (std::size_t k = 0; k < out.T_degC.size(); ++k)
+    for (std::size_t i = 0; i < out.T_degC[k].size(); ++i)
+      if (out.T_degC[k][i] > hottest) {
+        hottest = out.T_degC[k][i];
+        at = k;
+        node = i;
+      }
+  if (!(hottest > bearing_service_limit_K - 273.15)) return;
+  std::ostringstream os;
+  os.precision(4);
+  os << "node '" << out.names[node] << "' reaches " << hottest << " degC";
+  if (out.transient) os << " at t = " << out.times_s[at] << " s";
+  os << ", above the ~" << bearing_service_limit_K - 273.15
+     << " degC service limit of the most temperature-resistant bearing steel in data/materials.toml (M50): the "
+        "bearing would not survive there, and the numbers extrapolate every material and lubricant model";
+  out.warnings.push_back(os.str());
+}
 
 /// The ledger of a network with the heat of `losses` in its nodes, from its flows at the final temperatures.
 EnergyLedger network_ledger(const NetworkHeatFlows& f, const LossReport& losses) {
@@ -211,12 +254,15 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
       throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
                         " iterations (last temperature change " + std::to_string(change) + " K)");
     const double T_mean = (x[N::inner_ring] + x[N::elements] + x[N::outer_ring]) / 3.0;
-    at = case_at_temperatures(c, x[N::inner_ring], x[N::elements], x[N::outer_ring], T_mean, t.initial_K,
-                              with_clearance);
-    ml = heat_source(at);
+    CoupledFinalState next =
+        coupled_state(c, "at iteration " + std::to_string(it + 1), x[N::inner_ring], x[N::elements], x[N::outer_ring],
+                      T_mean, t.initial_K, with_clearance, false);
+    at = std::move(next.hot);
+    ml = std::move(next.source);
   }
   for (const ThermalNode& node : net.nodes()) out.names.push_back(node.name);
   out.times_s.push_back(0.0);
+  out.losses_W.push_back(ml.losses.total_W);
   std::vector<double> row;
   for (double T : x) row.push_back(T - 273.15);
   out.T_degC.push_back(row);
@@ -230,6 +276,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   std::sort(warnings.begin(), warnings.end());
   warnings.erase(std::unique(warnings.begin(), warnings.end()), warnings.end());
   out.warnings = std::move(warnings);
+  warn_above_service_limit(out);
   return out;
 }
 } // namespace
@@ -250,20 +297,23 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
   // Coupling: mechanics and losses at the current ring, ball and oil-inlet temperatures.
   const auto recouple = [&](double time, const std::vector<double>& T, ThermalNetwork& network, double change,
                             bool with_clearance) {
-    const Case hot = case_at_temperatures(c, T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank], t.initial_K,
-                                          with_clearance);
-    MechanicsAndLosses ml = heat_source(hot);
-    const HeatPlacement heat = place_heat(ml.losses);
+    std::ostringstream when;
+    when << (t.transient ? "at t = " : "at iteration ") << time << (t.transient ? " s" : "");
+    CoupledFinalState state = coupled_state(c, when.str(), T[N::inner_ring], T[N::balls], T[N::outer_ring], T[N::tank],
+                                            t.initial_K, with_clearance, t.transient);
+    const HeatPlacement heat = place_heat(state.source.losses);
     set_p1_heat(network, heat.inner_contacts_W, heat.outer_contacts_W, heat.elements_W);
-    out.coupling.push_back({time, ml.losses.total_W, change, hot.bearing.radial_clearance_m, T[N::tank] - 273.15});
-    out.final_state = CoupledFinalState{hot, std::move(ml)};
+    out.coupling.push_back(
+        {time, state.source.losses.total_W, change, state.hot.bearing.radial_clearance_m, T[N::tank] - 273.15});
+    out.final_state = std::move(state);
   };
   // The heat the network's sources hold at each recorded time.
   const auto ledger = [&](const ThermalNetwork& network, const std::vector<double>& T) {
     out.energy = network_ledger(heat_flows(network, T), out.final_state ? out.final_state->source.losses : losses);
   };
-  const auto record = [&](double time, const std::vector<double>& T) {
+  const auto record = [&](double time, const std::vector<double>& T, double losses_W) {
     out.times_s.push_back(time);
+    out.losses_W.push_back(losses_W);
     std::vector<double> row;
     for (double T_K : T) row.push_back(T_K - 273.15);
     row.push_back(p1_oil_outlet_K(net, T, capacity_rate) - 273.15);
@@ -281,7 +331,6 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
       AitkenRelaxation relax(t.aitken);
       bool with_clearance = false;
       for (int it = 1; it <= t.coupling_max_iterations; ++it) {
-        report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
         report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
         recouple(it, x, net, 0.0, with_clearance);
         s = solve_steady(net);
@@ -307,8 +356,9 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
       s.energy_imbalance_relative = solve_steady(net).energy_imbalance_relative;
     }
     out.energy_imbalance_relative = s.energy_imbalance_relative;
-    record(0.0, s.T_K);
+    record(0.0, s.T_K, out.final_state ? out.final_state->source.losses.total_W : losses.total_W);
     ledger(net, s.T_K);
+    warn_above_service_limit(out);
     return out;
   }
   std::vector<double> times;
@@ -340,9 +390,10 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses) {
       net.nodes()[N::balls].source_W = heat[k][1];
       net.nodes()[N::outer_ring].source_W = heat[k][2];
     }
-    record(tr.times_s[k], tr.T_K[k]);
+    record(tr.times_s[k], tr.T_K[k], k < out.coupling.size() ? out.coupling[k].power_W : losses.total_W);
   }
   ledger(net, tr.T_K.back());
+  warn_above_service_limit(out);
   return out;
 }
 

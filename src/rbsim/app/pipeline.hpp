@@ -24,6 +24,9 @@ struct ThermalRunResult {
   std::vector<double> times_s;
   std::vector<std::vector<double>> T_degC; ///< per time, per name
   std::vector<double> oil_heat_W;          ///< heat taken up by the oil, per time
+  /// The loss model's total feeding the network from each time on (coupled runs: evaluated at that time's state;
+  /// otherwise the one evaluation), per time.
+  std::vector<double> losses_W;
   double penetration_rate = 1.0;
   double inner_heat_W = 0.0, outer_heat_W = 0.0; ///< H_i, H_e fed to the network
   bool transient = true;
@@ -65,6 +68,13 @@ ThermalRunResult run_thermal(const Case& c, const LossReport& losses);
 /// state with the losses of `[thermal] heat_model`, or with heat_model = "dynamics" the window average of the
 /// dynamics (P0's four sources, or Harris's six components on the ball-bearing dynamics).
 MechanicsAndLosses heat_source(const Case& c);
+/// The case at a coupled state (case_at_temperatures) and heat_source there; `in_time`: a state of a transient
+/// (held to require_no_runaway), not an iterate of a steady loop. A failure names the state: a solver failure
+/// `when` (an iteration or a time), the temperatures the case was set to and the operating clearance they give; a
+/// model error (clearance closed, runaway) gains `when`.
+CoupledFinalState coupled_state(const Case& base, const std::string& when, double T_inner_K, double T_elements_K,
+                                double T_outer_K, double T_oil_K, double T_assembly_K, bool thermal_clearance,
+                                bool in_time);
 
 /// The generic bearing network's settings for a case ([thermal] with network = "bearing"): speeds, width and the oil's
 /// properties at its temperature (the heat is set by the caller). Shared by the network and the FEM.

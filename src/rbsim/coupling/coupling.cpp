@@ -1,5 +1,6 @@
 #include "rbsim/coupling/coupling.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "rbsim/core/errors.hpp"
@@ -7,6 +8,21 @@
 #include "rbsim/mechanics/ball_bearing.hpp"
 
 namespace rbsim {
+
+void require_no_runaway(double Ti, double Tb, double Te, double T_oil) {
+  const double hottest = std::max({Ti, Tb, Te, T_oil});
+  if (hottest > coupling_runaway_limit_K) {
+    std::ostringstream os;
+    os.precision(4);
+    os << "thermo-mechanical coupling ran away: the heat at the last state raised the bearing above "
+       << coupling_runaway_limit_K - 273.15 << " degC (inner ring " << Ti - 273.15 << " degC, rolling elements "
+       << Tb - 273.15 << " degC, outer ring " << Te - 273.15 << " degC, oil " << T_oil - 273.15
+       << " degC), far beyond the service temperature of every bearing steel and lubricant in data/ ("
+       << bearing_service_limit_K - 273.15
+       << " degC): the bearing would seize; check the speed, the oil flow and the loss model's inputs";
+    throw ModelError(os.str());
+  }
+}
 
 Case case_at_temperatures(const Case& base, double Ti, double Tb, double Te, double T_oil, double T_asm,
                           bool thermal_clearance) {

@@ -18,6 +18,19 @@ struct CouplingIteration {
   double oil_temperature_degC = 0.0;
 };
 
+/// Service limit of the bearing: the most temperature-resistant bearing steel in data/materials.toml, M50, is rated to
+/// about 315 degC in service, the oils in data/lubricants.toml to less. A thermal run whose temperatures pass it
+/// warns (the numbers beyond it extrapolate every material and lubricant model).
+inline constexpr double bearing_service_limit_K = 588.15;
+/// Above this temperature (1000 degC) of a ring, the rolling elements or the oil a coupled transient stops as a
+/// runaway instead of evaluating the lubricant and the contacts there (the oils' linear density turns negative
+/// between 1000 and 1500 degC, and the equilibrium NaN). Steady loops are not held to it: their iterates are not
+/// states the bearing passes through (the first network solve on cold losses can be thousands of kelvin off).
+inline constexpr double coupling_runaway_limit_K = 1273.15;
+
+/// Throws ModelError ("coupling ran away", the four temperatures) above coupling_runaway_limit_K.
+void require_no_runaway(double T_inner_K, double T_elements_K, double T_outer_K, double T_oil_K);
+
 /// The case at the given node temperatures: lubricant at the oil-inlet temperature, clearance reduced by dI (unless
 /// `thermal_clearance` is false: the viscosity's feedback alone). A rigid preload given as a force becomes the
 /// interference found on the base case, held (thermally induced preload). Throws ModelError (with the

@@ -614,6 +614,7 @@ std::string console_table(const Case& c, const Results& r) {
                        t.transient ? "transient" : "steady", t.times_s.back(), delta, t.inner_heat_W, t.outer_heat_W);
     for (std::size_t i = 0; i < t.names.size(); ++i)
       out += fmt::format("  {:<20} {:8.2f} degC\n", t.names[i], t.T_degC.back()[i]);
+    for (const std::string& w : t.warnings) out += "  warning (thermal): " + w + "\n";
   }
   out += fmt::format("quasi-static: converged in {} iterations, residual {:.1e} of the load\n", q.iterations,
                      q.residual_relative);
@@ -668,7 +669,7 @@ std::string dynamics_history_csv(const DynamicsRun& d) {
   return os.str();
 }
 
-std::string thermal_history_csv(const ThermalRunResult& t, double losses_W) {
+std::string thermal_history_csv(const ThermalRunResult& t) {
   std::ostringstream os;
   os << std::setprecision(10) << "time_s";
   for (const std::string& n : t.names) os << "," << n << "_degC";
@@ -676,7 +677,7 @@ std::string thermal_history_csv(const ThermalRunResult& t, double losses_W) {
   for (std::size_t k = 0; k < t.times_s.size(); ++k) {
     os << t.times_s[k];
     for (double T : t.T_degC[k]) os << "," << T;
-    os << "," << t.oil_heat_W[k] << "," << losses_W << "\n";
+    os << "," << t.oil_heat_W[k] << "," << t.losses_W[k] << "\n";
   }
   return os.str();
 }
@@ -704,8 +705,7 @@ std::vector<std::pair<std::string, std::string>> result_files(const Case& c, con
                        elements_csv(c, *r.quasi_static, r.losses.empty() ? nullptr : &r.losses.front()));
     files.emplace_back("stiffness.csv", stiffness_csv(*r.quasi_static));
   }
-  if (r.thermal && r.thermal->transient)
-    files.emplace_back("thermal_history.csv", thermal_history_csv(*r.thermal, r.losses.front().total_W));
+  if (r.thermal && r.thermal->transient) files.emplace_back("thermal_history.csv", thermal_history_csv(*r.thermal));
   if (r.slip) files.emplace_back("slip_orbit.csv", slip_orbit_csv(*r.slip));
   if (r.dynamics) files.emplace_back("dynamics_history.csv", dynamics_history_csv(*r.dynamics));
   if (r.ball_dynamics) files.emplace_back("dynamics_history.csv", ball_dynamics_history_csv(*r.ball_dynamics));

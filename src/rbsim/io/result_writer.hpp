@@ -21,7 +21,7 @@ nlohmann::json summary_json(const Case& c, const Results& r, SummaryScope scope 
 nlohmann::json slip_series_method_json(const SlipSeriesMethodReport& m);
 std::string elements_csv(const Case& c, const QuasiStaticResult& q, const LossReport* heat = nullptr);
 /// Time history of every node temperature, the oil heat and the losses.
-std::string thermal_history_csv(const ThermalRunResult& t, double losses_W);
+std::string thermal_history_csv(const ThermalRunResult& t);
 /// Sampled history of a dynamics run.
 std::string dynamics_history_csv(const DynamicsRun& d);
 /// Side-by-side table of loss models (one column per model).
