@@ -442,8 +442,10 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
   Eigen::VectorXd last_x = Eigen::VectorXd::Constant(4, std::numeric_limits<double>::quiet_NaN());
   Eigen::MatrixXd last_J(4, 4);
   double last_reaction[4] = {0.0, 0.0, 0.0, 0.0};
+  long evaluations = 0; // ring reactions evaluated: the load continuation's work bound
   const auto evaluate_at = [&](const Eigen::VectorXd& xv) {
     if (xv == last_x) return;
+    ++evaluations;
     model.reaction(xv, last_reaction, &last_J);
     last_x = xv;
   };
@@ -472,7 +474,8 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
       const Eigen::Map<const Eigen::Vector4d> loads(applied);
       const double floor = std::max(1e-3 * scale, model.centrifugal());
       const Eigen::VectorXd increment = well_posed_load_increment(p, loads, {{0, 2, 1.0}, {2, 2, L}}, floor);
-      sol = solve_ring_load_continuation(p, loads, increment, start, [] { return false; });
+      // Bounded by ring reactions (~30 us each for P3's NU 232): 50 000 of them, about a second and a half.
+      sol = solve_ring_load_continuation(p, loads, increment, start, [&] { return evaluations > 50'000; });
       path = "load continuation";
     }
     if (!sol.converged) {
