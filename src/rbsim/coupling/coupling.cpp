@@ -19,7 +19,8 @@ void require_no_runaway(double Ti, double Tb, double Te, double T_oil) {
        << Tb - 273.15 << " degC, outer ring " << Te - 273.15 << " degC, oil " << T_oil - 273.15
        << " degC), far beyond the service temperature of every bearing steel and lubricant in data/ ("
        << bearing_service_limit_K - 273.15
-       << " degC): the bearing would seize; check the speed, the oil flow and the loss model's inputs";
+       << " degC): the bearing would seize; check the speed, the oil flow, the start (a cold start at speed heats "
+          "the bearing on the cold oil's losses: [thermal] initial_temperature) and the loss model's inputs";
     throw ModelError(os.str());
   }
 }
