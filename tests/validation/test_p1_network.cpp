@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../test_support.hpp"
+#include "rbsim/coupling/coupling.hpp"
 #include "rbsim/thermal/p1_network.hpp"
 
 using namespace rbsim;
@@ -88,7 +89,16 @@ TEST(ValidationP1Network, HistoryCarriesTheLossesOfEachTimeAndTheServiceLimitWar
   const ThermalRunResult& t = *r.thermal;
   ASSERT_EQ(t.losses_W.size(), t.times_s.size());
   ASSERT_EQ(t.coupling.size(), t.times_s.size());
-  for (std::size_t k = 0; k < t.times_s.size(); ++k) EXPECT_DOUBLE_EQ(t.losses_W[k], t.coupling[k].power_W) << k;
+  // Each row's losses against the mechanics and losses evaluated anew at that row's recorded temperatures (the
+  // rings, the balls and the tank's oil), outside the run.
+  for (std::size_t k = 0; k < t.times_s.size(); ++k) {
+    const std::vector<double>& T = t.T_degC[k];
+    const Case hot = case_at_temperatures(c, T[P1Nodes::inner_ring] + 273.15, T[P1Nodes::balls] + 273.15,
+                                          T[P1Nodes::outer_ring] + 273.15, T[P1Nodes::tank] + 273.15,
+                                          c.thermal.initial_K, c.thermal.thermal_clearance);
+    const double expected = mechanics_and_losses(hot).losses.total_W;
+    EXPECT_NEAR(t.losses_W[k], expected, 1e-6 * expected) << "t = " << t.times_s[k];
+  }
   EXPECT_GT(t.losses_W.front(), 1.5 * t.losses_W.back()); // 5875 W at the start, 3318 W at 0.5 h
   bool warned = false;
   for (const std::string& w : t.warnings) warned = warned || w.find("service limit") != std::string::npos;

@@ -467,7 +467,7 @@ QuasiStaticResult solve_roller_bearing(const BearingGeometry& g, const Lubricant
     const RingSolution first = sol;
     sol = solve_ring_homotopy(p, start);
     path = "homotopy";
-    RingSolution homotopy = sol;
+    const RingSolution homotopy = sol;
     if (!sol.converged) {
       // Tiny loads beside the rollers' centrifugal force: a load continuation from at least that force
       // (ring_equilibrium.hpp), as for ball bearings.
