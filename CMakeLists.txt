@@ -21,6 +21,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED) # header-only: Boost.Math's Brent maximisation (losses/whole_bearing.cpp)
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii (release) and deal.ii.g with their dependencies
 find_library(GMSH_LIBRARY gmsh REQUIRED)
@@ -149,7 +150,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(rbsim PUBLIC Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                                    SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
                                    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixsparse_shared
-                                   SUNDIALS::sunlinsolklu_shared PRIVATE fmt::fmt ${CMAKE_DL_LIBS} rbsim_warnings)
+                                   SUNDIALS::sunlinsolklu_shared PRIVATE fmt::fmt Boost::headers ${CMAKE_DL_LIBS} rbsim_warnings)
 
 # Finite elements (docs/theory/fem.md) on deal.II 9.4 and Gmsh, in the plugin librbsim_fem.so that librbsim opens on
 # the first FEM stage (app/fem_stage.hpp): deal.II pulls in ~200 shared libraries (0.5 s and 150 MB at start-up), which

@@ -67,6 +67,38 @@ TEST(Losses, SkfFactorsWithinBounds) {
   }
 }
 
+// Far out, SKF's starvation factor phi_rs = exp(-K_rs nu n (d + D) ...) outruns (nu n)^0.6 and the model's loss falls
+// as the bearing runs faster. The report says so exactly where the power is below the model's own value at a lower
+// speed (checked on a fine sweep of a grease-lubricated 6206 under 100 N with its oil at 0 degC to 60 000 r/min), and
+// names the flooded figure.
+TEST(Losses, SkfSaysWhereItsLossFallsWithSpeed) {
+  Case c = test::example_case("skf_6206");
+  c.losses.lubrication = LubricationMethod::grease;
+  c.losses.models = {"skf"};
+  c.operating.lubricant_temperature_K = 273.15; // nu = 110 mm^2/s
+  c.operating.radial_load_N = 100.0;            // the rolling moment, not the sliding, dominates
+  // The sweep's own running maximum stands for the model's: 2000 steps of 0.32 %, so near the peak it is within a few
+  // 1e-6 of the true one, and points within 1e-4 of it are not judged.
+  double highest = 0.0;
+  int said = 0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double rpm = 100.0 * std::pow(600.0, i / 2000.0);
+    c.operating.inner_speed_rad_s = rpm * constants::rpm_to_rad_per_s;
+    const LossReport skf = run_case(c).losses.front();
+    bool says = false;
+    for (const std::string& w : skf.warnings)
+      says = says || w.find("below its own value at a lower speed") != std::string::npos;
+    said += says;
+    if (skf.total_W < highest * (1.0 - 1e-4)) {
+      EXPECT_TRUE(says) << rpm << " r/min: " << skf.total_W << " W";
+    } else if (skf.total_W > highest * (1.0 + 1e-4)) {
+      EXPECT_FALSE(says) << rpm << " r/min: " << skf.total_W << " W";
+    }
+    highest = std::max(highest, skf.total_W);
+  }
+  EXPECT_GT(said, 100); // the sweep reaches the falling branch
+}
+
 TEST(Losses, StaticLoadRatingMatchesIsoRollerFormula) {
   const Case c = test::example_case("p3_nu232");
   const double D = 32.0, L = 30.0, dm = 227.0;
