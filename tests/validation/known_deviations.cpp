@@ -31,14 +31,15 @@ constexpr double kNeedleNeedleForce_N = 0.0417;
 constexpr double kNeedleNeedleOverHysteresis = 0.0144;
 constexpr double kInnerFilmRatio = 0.847;
 constexpr double kOuterFilmRatio = 0.820;
-constexpr double kDynamicsNetworkMax_degC = 41.75;
+constexpr double kDynamicsNetworkMax_degC = 41.50; // 2026-12-18: the needles' strip constriction (41.75 before)
 constexpr double kRacewayOverOutside_K = 0.0;
 constexpr double kOutsideOverNeedle_K = -4.30;
 constexpr double kNeedleOverShaft_K = 0.0;
 constexpr double kFig14At2000N_degC = 79.92;
 constexpr double kFig14At4500N_degC = 104.48;
 constexpr double kFig15At9000rpm_degC = 101.96;
-constexpr double kSolidOuterRaceway_degC = 72.74; // 2026-12-18: the ring's overhang strips in air and oil, not end faces
+// kSolidOuterRaceway_degC 2026-12-18: the ring's overhang strips in air and oil, not end faces.
+constexpr double kSolidOuterRaceway_degC = 72.74;
 constexpr double kSectionOuterRaceway_degC = 85.62;
 constexpr double kHousing1000_degC = 22.08;
 constexpr double kContact1000_degC = 26.01;
@@ -49,7 +50,8 @@ constexpr double kGuidanceEffect = 0.0718;
 constexpr double kCageSlipRise30To51 = 0.216;
 constexpr double kCaseCMaxSlip = 0.750;
 constexpr double kNU2232OverNU232 = 1.016;
-constexpr double kShaftOverOuterRing_K = 6.0, kNetworkHousing10000_degC = 70.7, kNetworkDrop500 = 0.129,
+// kShaftOverOuterRing_K 2026-12-18: the needles' strip constriction (6.0 before).
+constexpr double kShaftOverOuterRing_K = 2.41, kNetworkHousing10000_degC = 70.7, kNetworkDrop500 = 0.129,
                  kNetworkDrop10000 = 0.933;
 constexpr double kCageSlipA30 = 0.2107, kMinRollerSlipA30 = 0.0257, kMaxRollerSlipA30 = 1.0002,
                  kMinRollerSlipNU2232B = -0.0038;

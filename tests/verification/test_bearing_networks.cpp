@@ -65,6 +65,94 @@ TEST(BearingNetwork, P3GearboxBearingBalancesAboveTheOil) {
   EXPECT_GT(node(t, "housing_surface"), 30.0);
 }
 
+// The roller's strip constriction: the closed form (S(t) = int_0^t (t - u) ln cot u du, series below 0.1 rad,
+// quadrature above) against the Fourier sum it comes from, summed directly over 4 million odd terms with the tail's
+// mean (sin^2 -> 1/2); and its small-strip asymptote (1/pi)(ln(1/theta0) + 3/2).
+TEST(BearingNetwork, StripConstrictionMatchesItsFourierSeries) {
+  for (double theta0 : {0.003, 0.02, 0.0999, 0.1001, 0.3, 0.8, 1.2, 0.5 * constants::pi}) {
+    double sum = 0.0;
+    const int last = 8000001;
+    for (int m = 1; m <= last; m += 2) {
+      const double s = std::sin(m * theta0);
+      sum += s * s / (static_cast<double>(m) * m * m);
+    }
+    sum += 0.5 * 0.5 / (2.0 * static_cast<double>(last + 1) * (last + 1)); // odd m > last: ~ 1/2 * int dm/(2 m^3)
+    const double fourier = 2.0 / constants::pi * sum / (theta0 * theta0);
+    EXPECT_NEAR(strip_constriction_resistance(theta0) / fourier, 1.0, 1e-9) << theta0;
+  }
+  EXPECT_NEAR(strip_constriction_resistance(1e-4), (std::log(1e4) + 1.5) / constants::pi, 1e-8);
+  // Continuous where the series hands over to the quadrature.
+  EXPECT_NEAR(strip_constriction_resistance(0.1 - 1e-12) / strip_constriction_resistance(0.1 + 1e-12), 1.0, 1e-10);
+  EXPECT_THROW(strip_constriction_resistance(0.0), ModelError);
+}
+
+namespace {
+/// A catalogue bearing in the generic steady network: VG 68 at 40 degC, inner ring at `rpm`, ambient 20 degC;
+/// `bearing` and `thermal` are further lines of those tables, `losses` the [losses] table's.
+Case network_case(const std::string& designation, const std::string& bearing, double rpm, double radial_N,
+                  const std::string& losses, const std::string& thermal) {
+  return load_case_string(
+      "[case]\nname = \"n\"\nanalyses = [\"losses\", \"thermal\"]\n[bearing]\ndesignation = \"" + designation + "\"\n" +
+          bearing +
+          "[lubricant]\nname = \"ISO_VG_68\"\ntemperature = \"40 degC\"\n[operating]\n"
+          "inner_ring_speed = \"" +
+          std::to_string(rpm) + " rpm\"\nouter_ring_speed = \"0 rpm\"\nradial_load = \"" + std::to_string(radial_N) +
+          " N\"\naxial_load = \"0 N\"\n[losses]\n" + losses +
+          "[thermal]\nnetwork = \"bearing\"\nmode = \"steady\"\nambient_temperature = \"20 degC\"\n" + thermal,
+      designation);
+}
+} // namespace
+
+// A lightly loaded roller bearing without oil: its rollers' heat leaves through the contacts alone. With the slab
+// conductance k (2 a l)/(D/2) of before, an NUP 226 under 1 kN at 1000 r/min ran its rollers to 2617 degC; the strip
+// constriction keeps them within 50 K of the hotter ring.
+TEST(BearingNetwork, LightlyLoadedRollersConductTheirHeatToTheRings) {
+  const Case c = network_case("NUP 226", "radial_clearance = \"C3\"\n", 1000.0, 1000.0, "models = [\"palmgren\"]\n",
+                              "housing = { outer_diameter = \"460 mm\", width = \"60 mm\" }\n"
+                              "shaft = { diameter = \"130 mm\", exposed_length = \"390 mm\" }\n");
+  const ThermalRunResult t = *run_case(c).thermal;
+  const auto at = [&](const char* name) {
+    for (std::size_t i = 0; i < t.names.size(); ++i)
+      if (t.names[i] == name) return t.T_degC.back()[i];
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  EXPECT_LT(at("elements") - std::max(at("inner_ring"), at("outer_ring")), 50.0) << at("elements");
+  EXPECT_LT(std::abs(t.energy_imbalance_relative), 1e-9);
+}
+
+// 7 mW in a 6000 at 555 r/min: the Newton iteration reaches imbalances of 1e-13 W and changes of 3e-14 K, the
+// round-off of temperatures near 293 K times the conductances. It stopped only at a floor of 1e-13 of the flows
+// (|G dT|, here 1e-2 W), unreachable, and reported 200 iterations without convergence; the floor is now 1e-13 of
+// the terms each balance sums (G T at both ends).
+TEST(BearingNetwork, MilliwattsConvergeAtTheRoundOffOfTheTemperatures) {
+  const Case c = network_case("6000", "radial_clearance = \"C3\"\ncage = { guidance = \"rolling_elements\" }\n", 555.0,
+                              90.0, "models = [\"harris_six\"]\n",
+                              "coupling = true\nhousing = { outer_diameter = \"52 mm\", width = \"12 mm\" }\n"
+                              "shaft = { diameter = \"10 mm\", exposed_length = \"30 mm\" }\n");
+  const Results r = run_case(c);
+  EXPECT_LT(r.losses.front().total_W, 0.01);
+  // 7.5e-8 of 7 mW: 5e-10 W, a temperature error of ~5e-9 K through the network's ~0.1 W/K.
+  EXPECT_LT(std::abs(r.thermal->energy_imbalance_relative) * r.losses.front().total_W, 1e-9);
+  EXPECT_GT(r.thermal->T_degC.back()[2], 20.0); // the inner ring above ambient
+}
+
+// Without a shaft path or oil the inner ring's heat could leave only through the rolling contacts: refused on
+// thermal.shaft (an NJ 209 at 1000 r/min under 1 N ran its inner ring to 1022 degC before), accepted with either.
+TEST(BearingNetwork, WithoutAShaftPathOrOilIsRefused) {
+  const auto nj209 = [](const std::string& thermal) { return network_case("NJ 209", "", 1000.0, 1.0, "", thermal); };
+  try {
+    nj209("");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("thermal.shaft"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(nj209("shaft = { diameter = \"45 mm\" }\n"), InputError); // no path in it
+  EXPECT_NO_THROW(nj209("shaft = { diameter = \"45 mm\", exposed_length = \"90 mm\" }\n"));
+  EXPECT_NO_THROW(nj209("shaft = { diameter = \"45 mm\", to_ambient_resistance = \"2 K/W\" }\n"));
+  EXPECT_NO_THROW(nj209("oil = { convection = \"flat_plate\" }\n"));
+}
+
 TEST(BearingNetwork, NoHousingNeedsAnOuterDiameter) {
   Case c = test::example_case("p0_needle_bearing");
   c.bearing.outer_ring_diameter_m = 0.0;

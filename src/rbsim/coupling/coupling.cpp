@@ -44,8 +44,9 @@ Case case_at_temperatures(const Case& base, double Ti, double Tb, double Te, dou
     std::ostringstream os;
     os.precision(4);
     os << "thermo-mechanical coupling diverged: the thermal clearance reduction " << dI * 1e6
-       << " um closes the clearance beyond the static limit (inner ring " << Ti - 273.15 << " degC, balls "
-       << Tb - 273.15 << " degC, outer ring " << Te - 273.15 << " degC)";
+       << " um closes the clearance beyond the static limit (inner ring " << Ti - 273.15 << " degC, "
+       << (is_ball(c.bearing.type) ? "balls " : "rollers ") << Tb - 273.15 << " degC, outer ring " << Te - 273.15
+       << " degC)";
     throw ModelError(os.str());
   }
   return c;

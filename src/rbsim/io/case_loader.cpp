@@ -560,6 +560,17 @@ ThermalOptions read_thermal(TableReader& t) {
                                         s.shown("to_ambient_resistance"));
       s.finish();
     }
+    // The network has no air inside the bearing: without a shaft path or oil, the inner ring's heat can leave only
+    // through the rolling contacts, whose conductance vanishes under light loads. An NJ 209 at 1000 r/min under 1 N
+    // then ran its inner ring to 1000 degC and the coupling diverged; refuse the case instead.
+    const bool shaft_path =
+        (b.shaft_diameter_m > 0.0 && b.shaft_exposed_length_m > 0.0) || b.shaft_to_ambient_resistance_K_per_W > 0.0;
+    if (!shaft_path && b.oil_convection == OilConvection::none)
+      throw InputError(t.key_path("shaft"),
+                       "the bearing network needs a way out for the inner ring's heat besides the rolling contacts "
+                       "(their conductance vanishes under light loads, and the temperatures run away): give shaft = "
+                       "{ diameter = ..., exposed_length = ... } or { diameter = ..., to_ambient_resistance = ... }, "
+                       "or an oil = { convection = ... } that washes the raceways");
     t.finish();
     return o;
   }

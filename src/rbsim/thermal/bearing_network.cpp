@@ -1,5 +1,7 @@
 #include "rbsim/thermal/bearing_network.hpp"
 
+#include <boost/math/quadrature/tanh_sinh.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +11,25 @@
 
 namespace rbsim {
 
+double strip_constriction_resistance(double theta0) {
+  if (!(theta0 > 0.0 && theta0 <= 0.5 * constants::pi + 1e-12))
+    throw ModelError("strip constriction: half-angle " + std::to_string(theta0) + " rad outside (0, pi/2]");
+  // S(t) = int_0^t (t - u) ln cot u du. Small strips (every contact short of a tenth of the roller's radius): the
+  // series of ln cot u = -ln u - u^2/3 - 7 u^4/90 - 62 u^6/2835 - ..., integrated term by term, error below
+  // 1e-12 relative at t = 0.1. Wider ones: tanh-sinh quadrature, which takes the logarithmic end in its stride.
+  double S;
+  const double t = theta0;
+  if (t <= 0.1) {
+    const double t2 = t * t;
+    S = t2 * (0.75 - 0.5 * std::log(t)) - t2 * t2 / 36.0 - 7.0 * t2 * t2 * t2 / 2700.0 -
+        62.0 * t2 * t2 * t2 * t2 / (2835.0 * 56.0);
+  } else {
+    boost::math::quadrature::tanh_sinh<double> integrator;
+    S = integrator.integrate([t](double u) { return u > 0.0 ? (t - u) * std::log(1.0 / std::tan(u)) : 0.0; }, 0.0, t);
+  }
+  return 2.0 / constants::pi * S / (t * t);
+}
+
 double contact_conductance(const BearingGeometry& g, const QuasiStaticResult& state, bool inner, bool film) {
   const double k = 2.0 / (1.0 / g.ring_material.thermal_conductivity_W_per_mK +
                           1.0 / g.element_material.thermal_conductivity_W_per_mK);
@@ -17,8 +38,15 @@ double contact_conductance(const BearingGeometry& g, const QuasiStaticResult& st
     const auto add = [&](const ContactReport& c) {
       if (!c.loaded) return;
       const double a = c.half_width_m, b = c.half_length_m;
-      const double conduction =
-          is_ball(g.type) ? 2.0 * k * std::sqrt(a * b) : k * 2.0 * a * 2.0 * b / (0.5 * g.element_diameter_m);
+      // Rollers: until 2026-12-18 k (2a l)/(D/2), a slab of the strip's width down to the axis, which ignores the
+      // heat's spreading and was 100-200 x too small for light loads (a lightly loaded NUP 226 ran its rollers to
+      // 2600 degC). Both sides as the roller's own strip constriction: "two equal cylinders", as Holm's two
+      // half-spaces for balls.
+      const double conduction = is_ball(g.type)
+                                    ? 2.0 * k * std::sqrt(a * b)
+                                    : 2.0 * b * k /
+                                          (2.0 * strip_constriction_resistance(
+                                                     std::min(a / (0.5 * g.element_diameter_m), 0.5 * constants::pi)));
       if (!film || !(c.film_conductance_W_per_m2K > 0.0)) {
         G += conduction;
         return;

@@ -68,10 +68,19 @@ double cylinder_air_coefficient(double Ts_K, double Tamb_K, double diameter_m, d
 std::array<double, 3> oil_coefficients(const BearingGeometry& g, const BearingNetworkInputs& in,
                                        std::vector<std::string>* warnings);
 
+/// Dimensionless resistance R' k (R' per unit length, K m / W) from a contact strip of half-angle theta0 on a long
+/// cylinder to the cylinder's mean temperature, the heat entering uniformly over the strip and leaving through the
+/// diametrically opposite one (a roller between its two raceways): the Fourier solution of Laplace's equation in the
+/// disk, R' k = (2/pi) S(theta0)/theta0^2 with S(t) = sum over odd m of sin^2(m t)/m^3 = int_0^t (t - u) ln cot u du
+/// (docs/theory/thermal_network.md). For small strips (1/pi)(ln(1/theta0) + 3/2). theta0 in (0, pi/2].
+double strip_constriction_resistance(double theta0);
+
 /// Thermal conductance of the loaded contacts between the elements and one raceway (W/K): Holm/Yovanovich
-/// constriction of two half-spaces at each contact spot, G = 2 k sqrt(a b) (point) or, per roller contact band,
-/// G = k (2 b l) / (D/2) (conduction across the roller half-thickness), summed over the contacts. With `film`, the
-/// EHL film conductance (P0 eq. 21) of each contact's area is in series with its conduction.
+/// constriction of two half-spaces at each contact spot, G = 2 k sqrt(a b) (point) or, per roller contact band of
+/// half-width a and length l, the strip constriction of the roller (above) on both sides, G = l / (2 R'),
+/// R' = strip_constriction_resistance(2a/D) / k, summed over the contacts (k: the harmonic mean of ring and
+/// element). With `film`, the EHL film conductance (P0 eq. 21) of each contact's area is in series with its
+/// conduction.
 double contact_conductance(const BearingGeometry& g, const QuasiStaticResult& state, bool inner, bool film = false);
 
 } // namespace rbsim

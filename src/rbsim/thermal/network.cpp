@@ -226,15 +226,17 @@ Eigen::SparseMatrix<double> balance_jacobian(const ThermalNetwork& net, const Li
 
 double largest(const Eigen::VectorXd& v) { return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff(); }
 
-/// The size of the heat flows at T (W): sources, conduction and streams, each counted once; the scale of the
-/// balances' round-off.
-double flow_scale(const ThermalNetwork& net, const std::vector<double>& T) {
+/// The scale of the balances' round-off at T (W): the sources, and each conductance's and stream's G T at both
+/// temperatures it joins. A temperature of a few hundred kelvins is known to an ulp of ~6e-14 K, so a balance cannot
+/// close better than G times that, however small the flows themselves are: a 6000 at 555 r/min making 0.05 W stalled
+/// with changes of 2e-14 K and imbalances of 4e-13 W when this scale was the flows (|G dT|) alone.
+double roundoff_scale(const ThermalNetwork& net, const std::vector<double>& T) {
   double scale = 0.0;
   for (const ThermalNode& node : net.nodes()) scale += std::abs(node.source_W);
   for (const ThermalConductance& c : net.conductances())
-    scale += std::abs(frozen_conductance(c, T) * (T[c.b] - T[c.a]));
+    scale += std::abs(frozen_conductance(c, T)) * (std::abs(T[c.a]) + std::abs(T[c.b]));
   for (const AdvectiveLink& l : net.advective_links())
-    scale += std::abs(l.capacity_rate_W_per_K * (T[l.from] - T[l.to]));
+    scale += std::abs(l.capacity_rate_W_per_K) * (std::abs(T[l.from]) + std::abs(T[l.to]));
   return scale;
 }
 
@@ -299,7 +301,7 @@ SteadyResult solve_steady(const ThermalNetwork& net, const SteadyOptions& option
     if (!decreased) {
       // No point along Newton's direction lowers the largest imbalance: at the round-off floor (converged), or
       // else the full step, as Picard would take it (the iteration limit then says whether that got anywhere).
-      if (r0 <= 1e-12 * flow_scale(net, r.T_K)) {
+      if (r0 <= 1e-12 * roundoff_scale(net, r.T_K)) {
         r.iterations = it + 1;
         break;
       }
@@ -316,7 +318,7 @@ SteadyResult solve_steady(const ThermalNetwork& net, const SteadyOptions& option
     // Converged when a full-size step is below the tolerance, or at the round-off floor of temperatures of a few
     // hundred kelvins (1e-12 of the hottest).
     if (decreased && lambda == lambda0 && last_step < options.tolerance_K + 1e-12 * T_max) break;
-    if (decreased && largest(R) <= 1e-13 * flow_scale(net, r.T_K)) break;
+    if (decreased && largest(R) <= 1e-13 * roundoff_scale(net, r.T_K)) break;
     if (it + 1 == options.max_iterations) {
       std::ostringstream os;
       os << "steady thermal network: temperature-dependent conductances did not converge in " << options.max_iterations
