@@ -94,7 +94,8 @@ TEST(ThermalCatalogueMap, ZeroFailures) {
 // Today: 4 failures, one point of the 315 cylindrical roller bearings (N, NU, NJ, NUP: 10 % of C at 85 r/min with
 // Palmgren's heat). The coupling's clearance phase alternates between two states 0.075 K apart as a roller pair enters
 // and leaves the load zone (the contact conductance starts at a finite value where the strip constriction's
-// logarithm meets a first touch). Bound: no more, each such a coupling that does not settle by less than 0.1 K.
+// logarithm meets a first touch). Bound: no more, each such a coupling that does not settle by less than 0.1 K and
+// says so, naming the coupling_tolerance that accepts the band (0.1 K converges this point).
 TEST(ThermalCatalogueMap, FailuresBounded) {
   int points = 0;
   const std::vector<std::string> failures = thermal_catalogue_map(points);
@@ -105,5 +106,7 @@ TEST(ThermalCatalogueMap, FailuresBounded) {
     ASSERT_NE(at, std::string::npos) << f;
     EXPECT_LT(std::stod(f.substr(at + 24)), 0.1) << f;
     EXPECT_NE(f.find(" 315 palmgren"), std::string::npos) << f;
+    EXPECT_NE(f.find("without settling"), std::string::npos) << f; // the failure explains itself and its remedy
+    EXPECT_NE(f.find("coupling_tolerance above"), std::string::npos) << f;
   }
 }

@@ -13,6 +13,8 @@
 #include "rbsim/losses/heat_placement.hpp"
 #include "rbsim/losses/losses.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace rbsim {
@@ -212,6 +214,30 @@ BearingNetworkInputs bearing_network_inputs(const Case& c) {
 }
 
 namespace {
+/// A coupling whose last network solutions stay within a narrow band without settling: the words that say so for its
+/// failure message ("" otherwise). The map from temperatures to clearance to contact conductances is then as good as
+/// discontinuous, e.g. an element at the load zone's edge touches in one state and not in the next (its strip
+/// constriction conducts at first touch): the NU 315 of docs/validation.md map-9 jumps between states 0.075 K apart.
+std::string unsettled_band(const std::vector<std::vector<double>>& solves, double tolerance_K) {
+  constexpr std::size_t window = 10;
+  constexpr double narrow_K = 0.5;
+  if (solves.size() < window) return "";
+  double band = 0.0;
+  for (std::size_t node = 0; node < solves.back().size(); ++node) {
+    double lo = solves.back()[node], hi = lo;
+    for (std::size_t k = solves.size() - window; k < solves.size(); ++k) {
+      lo = std::min(lo, solves[k][node]);
+      hi = std::max(hi, solves[k][node]);
+    }
+    band = std::max(band, hi - lo);
+  }
+  if (!(band > tolerance_K && band < narrow_K)) return "";
+  return fmt::format(": its last {} network solutions stay within {:.3g} K of each other without settling, jumping "
+                     "between nearby states as when an element at the edge of the load zone touches in one and not in "
+                     "the next; a thermal.coupling_tolerance above {:.3g} K accepts that band",
+                     window, band, band);
+}
+
 /// Generic bearing + housing network, steady; coupled as P2 iterates: losses at the current mean bearing temperature
 /// (rings and elements averaged, P2 sec. 3) and thermal clearance, until no node changes by the tolerance.
 ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_losses) {
@@ -228,6 +254,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
   // would start the loop in a runaway the converged state does not have.
   bool with_clearance = false;
   std::vector<std::string> warnings;
+  std::vector<std::vector<double>> solves; // every network solution, for the failure's diagnosis
   ThermalNetwork net;
   for (int it = 1; it <= t.coupling_max_iterations; ++it) {
     report_progress("coupling", static_cast<std::size_t>(it), static_cast<std::size_t>(t.coupling_max_iterations));
@@ -238,6 +265,7 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
     out.energy_imbalance_relative = s.energy_imbalance_relative;
     const double change = x.empty() ? 0.0 : relax.update(x, s.T_K);
     if (x.empty()) x = s.T_K;
+    solves.push_back(s.T_K);
     out.coupling.push_back({static_cast<double>(it), ml.losses.total_W, change, at.bearing.radial_clearance_m,
                             at.operating.lubricant_temperature_K - 273.15});
     const bool converged = it > 1 && change < t.coupling_tolerance_K;
@@ -252,7 +280,8 @@ ThermalRunResult run_bearing_network(const Case& c, const LossReport& first_loss
     }
     if (it == t.coupling_max_iterations)
       throw SolverError("thermo-mechanical coupling did not converge in " + std::to_string(it) +
-                        " iterations (last temperature change " + std::to_string(change) + " K)");
+                        " iterations (last temperature change " + std::to_string(change) + " K)" +
+                        unsettled_band(solves, t.coupling_tolerance_K));
     const double T_mean = (x[N::inner_ring] + x[N::elements] + x[N::outer_ring]) / 3.0;
     CoupledFinalState next =
         coupled_state(c, "at iteration " + std::to_string(it + 1), x[N::inner_ring], x[N::elements], x[N::outer_ring],
