@@ -562,7 +562,7 @@ ThermalOptions read_thermal(TableReader& t) {
     }
     // The network has no air inside the bearing: without a shaft path or oil, the inner ring's heat can leave only
     // through the rolling contacts, whose conductance vanishes under light loads. An NJ 209 at 1000 r/min under 1 N
-    // then ran its inner ring to 1000 degC and the coupling diverged; refuse the case instead.
+    // then ran its inner ring to 1022 degC and the coupling diverged; refuse the case instead.
     const bool shaft_path =
         (b.shaft_diameter_m > 0.0 && b.shaft_exposed_length_m > 0.0) || b.shaft_to_ambient_resistance_K_per_W > 0.0;
     if (!shaft_path && b.oil_convection == OilConvection::none)

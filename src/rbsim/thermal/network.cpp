@@ -228,8 +228,8 @@ double largest(const Eigen::VectorXd& v) { return v.size() == 0 ? 0.0 : v.cwiseA
 
 /// The scale of the balances' round-off at T (W): the sources, and each conductance's and stream's G T at both
 /// temperatures it joins. A temperature of a few hundred kelvins is known to an ulp of ~6e-14 K, so a balance cannot
-/// close better than G times that, however small the flows themselves are: a 6000 at 555 r/min making 0.05 W stalled
-/// with changes of 2e-14 K and imbalances of 4e-13 W when this scale was the flows (|G dT|) alone.
+/// close better than G times that, however small the flows themselves are: a 6000 at 555 r/min making 7 mW stalled
+/// with changes of 3e-14 K and imbalances of 1e-13 W when this scale was the flows (|G dT|) alone.
 double roundoff_scale(const ThermalNetwork& net, const std::vector<double>& T) {
   double scale = 0.0;
   for (const ThermalNode& node : net.nodes()) scale += std::abs(node.source_W);
