@@ -151,6 +151,14 @@ TEST(BearingNetwork, WithoutAShaftPathOrOilIsRefused) {
   EXPECT_NO_THROW(nj209("shaft = { diameter = \"45 mm\", exposed_length = \"90 mm\" }\n"));
   EXPECT_NO_THROW(nj209("shaft = { diameter = \"45 mm\", to_ambient_resistance = \"2 K/W\" }\n"));
   EXPECT_NO_THROW(nj209("oil = { convection = \"flat_plate\" }\n"));
+  // Where the network does not run ([thermal] only as the FEM's settings), nothing is required of it.
+  EXPECT_NO_THROW(
+      load_case_string("[case]\nname = \"n\"\nanalyses = [\"losses\"]\n[bearing]\ndesignation = \"NJ 209\"\n"
+                       "[lubricant]\nname = \"ISO_VG_68\"\ntemperature = \"40 degC\"\n[operating]\n"
+                       "inner_ring_speed = \"1000 rpm\"\nouter_ring_speed = \"0 rpm\"\nradial_load = \"1 "
+                       "N\"\naxial_load = \"0 N\"\n[thermal]\nnetwork = "
+                       "\"bearing\"\nmode = \"steady\"\nambient_temperature = \"20 degC\"\n",
+                       "nj"));
 }
 
 TEST(BearingNetwork, NoHousingNeedsAnOuterDiameter) {

@@ -477,6 +477,23 @@ void read_life(TableReader& l, LifeOptions& o) {
   l.finish();
 }
 
+/// The bearing network has no air inside the bearing: without a shaft path or oil, the inner ring's heat can leave
+/// only through the rolling contacts, whose conductance vanishes under light loads. An NJ 209 at 1000 r/min under
+/// 1 N then ran its inner ring to 1022 degC and the coupling diverged; refuse the case instead. Only where the network
+/// runs (`thermal` in case.analyses): the FEM takes its own shaft from [fem].
+void require_inner_ring_heat_path(const ThermalOptions& t) {
+  if (t.network != "bearing") return;
+  const BearingNetworkInputs& b = t.bearing_network;
+  const bool shaft_path =
+      (b.shaft_diameter_m > 0.0 && b.shaft_exposed_length_m > 0.0) || b.shaft_to_ambient_resistance_K_per_W > 0.0;
+  if (!shaft_path && b.oil_convection == OilConvection::none)
+    throw InputError("thermal.shaft",
+                     "the bearing network needs a way out for the inner ring's heat besides the rolling contacts "
+                     "(their conductance vanishes under light loads, and the temperatures run away): give shaft = "
+                     "{ diameter = ..., exposed_length = ... } or { diameter = ..., to_ambient_resistance = ... }, "
+                     "or an oil = { convection = ... } that washes the raceways");
+}
+
 ThermalOptions read_thermal(TableReader& t) {
   ThermalOptions o;
   o.network = t.required_choice("network", {"p1_oil_circuit", "bearing"});
@@ -560,17 +577,6 @@ ThermalOptions read_thermal(TableReader& t) {
                                         s.shown("to_ambient_resistance"));
       s.finish();
     }
-    // The network has no air inside the bearing: without a shaft path or oil, the inner ring's heat can leave only
-    // through the rolling contacts, whose conductance vanishes under light loads. An NJ 209 at 1000 r/min under 1 N
-    // then ran its inner ring to 1022 degC and the coupling diverged; refuse the case instead.
-    const bool shaft_path =
-        (b.shaft_diameter_m > 0.0 && b.shaft_exposed_length_m > 0.0) || b.shaft_to_ambient_resistance_K_per_W > 0.0;
-    if (!shaft_path && b.oil_convection == OilConvection::none)
-      throw InputError(t.key_path("shaft"),
-                       "the bearing network needs a way out for the inner ring's heat besides the rolling contacts "
-                       "(their conductance vanishes under light loads, and the temperatures run away): give shaft = "
-                       "{ diameter = ..., exposed_length = ... } or { diameter = ..., to_ambient_resistance = ... }, "
-                       "or an oil = { convection = ... } that washes the raceways");
     t.finish();
     return o;
   }
@@ -744,6 +750,8 @@ Case build_case(const toml::table& given_root) {
   if (top.has("thermal")) {
     TableReader t = top.table("thermal");
     c.thermal = read_thermal(t);
+    if (std::find(c.analyses.begin(), c.analyses.end(), "thermal") != c.analyses.end())
+      require_inner_ring_heat_path(c.thermal);
   }
   const bool wants_slip = std::find(c.analyses.begin(), c.analyses.end(), "slip") != c.analyses.end();
   if (top.has("slip")) {
