@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "rbsim/core/constants.hpp"
 #include "rbsim/core/database.hpp"
@@ -211,9 +212,10 @@ LossReport skf_losses(const LossContext& c) {
     const double C0 = c.options.static_load_rating_N > 0.0 ? c.options.static_load_rating_N : static_load_rating_N(g);
     sin_alpha_F = std::sin(24.6 * std::pow(Fa / C0, 0.24) * constants::pi / 180.0);
   }
-  const auto moments = [&](double n) {
-    // Load-dependent variables G_rr, G_sl (N mm units of Table 2a), summed over the bearings of a pair; only the
-    // angular contact rows' centrifugal terms F_g = R3 d_m^4 n^2, S3 d_m^4 n^2 depend on the speed.
+  // Load-dependent variables G_rr, G_sl (N mm units of Table 2a), summed over the bearings of a pair; only the
+  // angular contact rows' centrifugal terms F_g = R3 d_m^4 n^2, S3 d_m^4 n^2 depend on the speed, so the other
+  // types' are found once, not at every speed of the scan below.
+  const auto load_variables = [&](double n) {
     double Grr = 0.0, Gsl = 0.0;
     if (g.type == BearingType::deep_groove_ball) {
       if (Fa == 0.0) {
@@ -235,6 +237,11 @@ LossReport skf_losses(const LossContext& c) {
       Grr = R1 * std::pow(dm, 2.41) * std::pow(Fr, 0.31);
       Gsl = S1 * std::pow(dm, 0.9) * Fa + S2 * dm * Fr;
     }
+    return std::pair{Grr, Gsl};
+  };
+  const std::pair<double, double> fixed_G = angular ? std::pair{0.0, 0.0} : load_variables(0.0);
+  const auto moments = [&](double n) {
+    const auto [Grr, Gsl] = angular ? load_variables(n) : fixed_G;
     SkfMoments m;
     m.phi_ish = 1.0 / (1.0 + 1.84e-9 * std::pow(n * dm, 1.28) * std::pow(nu, 0.64));
     m.phi_rs = 1.0 / std::exp(Krs * nu * n * (d + D) * std::sqrt(Kz / (2.0 * (D - d))));
